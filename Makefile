@@ -1,0 +1,31 @@
+# Thin wrapper over CMake. On a fresh Debian 12 machine:
+#   make report   install dependencies, build, run the main job (Dazhou sandstone comparison)
+#   make test     install dependencies, build, run the whole test suite through ctest
+BUILD ?= build
+JOBS  ?= $(shell nproc)
+OUT   ?= out/report
+CCNBD  = $(BUILD)/cli/ccnbd
+
+.PHONY: all deps build test report clean
+
+all: build
+
+deps:
+	bash scripts/install-deps.sh
+
+build: deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(BUILD) -j$(JOBS)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+
+# The main job. Until `ccnbd report` exists it runs the parts of the pipeline that exist.
+report: build
+	$(CCNBD) geometry --specimens data/dazhou-ccnbd.csv --json $(OUT)/geometry.json
+	$(CCNBD) kic --specimens data/dazhou-ccnbd.csv --json $(OUT)/kic.json
+	$(CCNBD) dem material --material data/materials/dazhou-sandstone-table2.toml --out $(OUT)/dem-material.toml
+	@echo "report: results in $(OUT)/"
+
+clean:
+	rm -rf $(BUILD)

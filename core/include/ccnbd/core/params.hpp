@@ -1,0 +1,75 @@
+// A parameter set in the style of deal.II's ParameterHandler, without deal.II (dem/ must not need
+// it): every parameter is declared once with its default, valid range, unit and doc string; a
+// file in a flat TOML subset ("[section]" headers, "key = value", '#' comments) overrides them;
+// the set writes itself back, commented, next to every result ("used parameters").
+#pragma once
+
+#include "ccnbd/core/numbers.hpp"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace ccnbd
+{
+class ParameterSet
+{
+public:
+  enum class Kind
+  {
+    real,
+    integer,
+    text
+  };
+
+  struct Entry
+  {
+    std::string              name; ///< "section.key"
+    Kind                     kind = Kind::real;
+    double                   number = 0;
+    std::string              text;
+    Range                    range;
+    std::vector<std::string> choices; ///< for text entries; empty = any
+    std::string              unit;
+    std::string              doc;
+    bool                     set_by_file = false;
+  };
+
+  explicit ParameterSet(std::string title) : title_(std::move(title)) {}
+
+  void declare_real(const std::string& name,
+                    double             default_value,
+                    Range              range,
+                    const std::string& unit,
+                    const std::string& doc);
+  void declare_integer(const std::string& name,
+                       long               default_value,
+                       Range              range,
+                       const std::string& doc);
+  void declare_text(const std::string&              name,
+                    const std::string&              default_value,
+                    const std::vector<std::string>& choices,
+                    const std::string&              doc);
+
+  /// Reads overrides from a file. Throws InputError naming file, line, key, value and range.
+  void parse_file(const std::string& path);
+  void parse_text(const std::string& text, const std::string& path);
+  /// Sets one value from text ("section.key", "value"), validated as in a file.
+  void set(const std::string& name, const std::string& value, const std::string& where = "");
+
+  double      real(const std::string& name) const;
+  long        integer(const std::string& name) const;
+  std::string text(const std::string& name) const;
+
+  /// The whole set as a commented file that parse_file() reads back to the same values.
+  std::string to_string() const;
+  const std::vector<Entry>& entries() const { return entries_; }
+  const std::string&        title() const { return title_; }
+
+private:
+  const Entry& find(const std::string& name, Kind kind) const;
+  std::vector<Entry>                 entries_;
+  std::map<std::string, std::size_t> index_;
+  std::string                        title_;
+};
+} // namespace ccnbd

@@ -1,0 +1,59 @@
+#include "ccnbd/core/numbers.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace ccnbd
+{
+std::string trim(std::string_view text)
+{
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string_view::npos)
+    return {};
+  const auto last = text.find_last_not_of(" \t\r\n");
+  return std::string(text.substr(first, last - first + 1));
+}
+
+std::optional<double> parse_finite_double(std::string_view text)
+{
+  const std::string s = trim(text);
+  if (s.empty())
+    return std::nullopt;
+  char* end = nullptr;
+  errno     = 0;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v))
+    return std::nullopt;
+  return v;
+}
+
+bool Range::contains(double x) const
+{
+  const bool above = lo_inclusive ? x >= lo : x > lo;
+  const bool below = hi_inclusive ? x <= hi : x < hi;
+  return above && below;
+}
+
+namespace
+{
+std::string bound(double v)
+{
+  if (v >= 1e308)
+    return "inf";
+  if (v <= -1e308)
+    return "-inf";
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+} // namespace
+
+std::string Range::str() const
+{
+  const bool lo_closed = lo_inclusive && lo > -1e308;
+  const bool hi_closed = hi_inclusive && hi < 1e308;
+  return std::string(lo_closed ? "[" : "(") + bound(lo) + ", " + bound(hi) + (hi_closed ? "]" : ")");
+}
+} // namespace ccnbd

@@ -1,0 +1,80 @@
+#include "ccnbd/core/output.hpp"
+
+#include "ccnbd/core/version.hpp"
+
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace ccnbd
+{
+void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& writer)
+{
+  std::ostringstream buffer;
+  writer(buffer); // may throw: nothing is on disk yet
+  write_file_atomic(path, buffer.str());
+}
+
+void write_file_atomic(const std::string& path, const std::string& content)
+{
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  std::error_code ec;
+  if (target.has_parent_path())
+    fs::create_directories(target.parent_path(), ec);
+  const std::string tmp = path + ".tmp." + std::to_string(getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out)
+      throw std::runtime_error("cannot write '" + path + "' (cannot create " + tmp + ")");
+    out << content;
+    out.flush();
+    if (!out)
+    {
+      std::remove(tmp.c_str());
+      throw std::runtime_error("cannot write '" + path + "' (write to " + tmp + " failed)");
+    }
+  }
+  fs::rename(tmp, target, ec);
+  if (ec)
+  {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write '" + path + "': " + ec.message());
+  }
+}
+
+Provenance provenance(const std::string& command_line)
+{
+  Provenance p;
+  p.toolkit_version = version_string();
+  p.build_type      = build_type();
+  std::time_t now   = std::time(nullptr);
+  char        buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  p.time_utc = buf;
+  char host[256] = {0};
+  gethostname(host, sizeof host - 1);
+  p.host         = host;
+  p.command_line = command_line;
+  return p;
+}
+
+nlohmann::json to_json(const Provenance& p)
+{
+  return {{"toolkit", p.toolkit_version},
+          {"build_type", p.build_type},
+          {"time_utc", p.time_utc},
+          {"host", p.host},
+          {"command", p.command_line}};
+}
+
+void write_json_summary(const std::string& path, nlohmann::json j, const std::string& command_line)
+{
+  j["provenance"] = to_json(provenance(command_line));
+  write_file_atomic(path, j.dump(2) + "\n");
+}
+} // namespace ccnbd

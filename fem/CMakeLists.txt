@@ -1,0 +1,6 @@
+# fem: deal.II + PETSc finite elements (load model now; Y*, domain integrals, cohesive model next).
+add_library(ccnbd_fem
+  src/contact.cpp)
+target_include_directories(ccnbd_fem PUBLIC include)
+target_link_libraries(ccnbd_fem PUBLIC ccnbd_core ccnbd_meshes)
+ccnbd_use_dealii(ccnbd_fem)

@@ -1,0 +1,35 @@
+# The ccnbd command line: help texts, exit codes, messages, and no output after a failure.
+set(data ${PROJECT_SOURCE_DIR}/data)
+set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
+
+function(ccnbd_cli_test name)
+  cmake_parse_arguments(T "" "RC;OUT;FILE;NOFILE" "CMD" ${ARGN})
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:ccnbd>;${T_CMD}" -DEXPECT_RC=${T_RC}
+                   "-DEXPECT_OUT=${T_OUT}" -DEXPECT_FILE=${T_FILE} -DNO_FILE=${T_NOFILE}
+                   -DWORKDIR=${work}/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
+endfunction()
+
+ccnbd_cli_test(help RC 0 OUT "kic.*geometry.*dem" CMD --help)
+ccnbd_cli_test(no_command RC nonzero OUT "subcommand" CMD)
+ccnbd_cli_test(kic_help RC 0 OUT "Y\\*_min.*--specimens.*--json" CMD kic --help)
+ccnbd_cli_test(kic_dazhou RC 0 OUT "C-35 +wang2013 +1.092 +0.7" FILE ${work}/kic_dazhou/kic.json
+               CMD kic --specimens ${data}/dazhou-ccnbd.csv --json ${work}/kic_dazhou/kic.json)
+ccnbd_cli_test(kic_bad_radius RC 2
+               OUT "bad_radius.csv:3: field 'R_mm': value -36.9 is out of range \\(valid range \\(0, inf\\) mm\\)"
+               NOFILE ${work}/kic_bad_radius/kic.json
+               CMD kic --specimens ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_radius.csv
+                   --json ${work}/kic_bad_radius/kic.json)
+ccnbd_cli_test(kic_missing_file RC nonzero OUT "does not exist"
+               CMD kic --specimens ${work}/none.csv)
+ccnbd_cli_test(geometry_dazhou RC 0 OUT "C-8.*saw radius Rs = 29\\.9[0-9]* mm|C-8.*saw radius Rs = 30\\.0[0-9]* mm"
+               FILE ${work}/geometry_dazhou/g.json
+               CMD geometry --specimens ${data}/dazhou-ccnbd.csv --json ${work}/geometry_dazhou/g.json)
+ccnbd_cli_test(geometry_bad RC 2 OUT "a0 = 30 mm must be smaller than a1 = 20 mm"
+               CMD geometry --R 36.9 --B 30 --a0 30 --a1 20)
+ccnbd_cli_test(dem_material_defaults RC 0 OUT "tensile_strength = 20500000"
+               CMD dem material)
+ccnbd_cli_test(dem_material_table2 RC 0 OUT "wrote .*used.toml"
+               FILE ${work}/dem_material_table2/used.toml
+               CMD dem material --material ${data}/materials/dazhou-sandstone-table2.toml
+                   --out ${work}/dem_material_table2/used.toml)
