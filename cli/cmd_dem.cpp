@@ -9,6 +9,8 @@
 
 namespace ccnbd::cli
 {
+namespace
+{
 void add_dem(CLI::App& app, Common&)
 {
   auto* dem = app.add_subcommand("dem", "Bonded-particle DEM of rock specimens.");
@@ -39,4 +41,7 @@ void add_dem(CLI::App& app, Common&)
     }
   });
 }
+} // namespace
+
+static const Registrar registrar("40-dem", add_dem);
 } // namespace ccnbd::cli

@@ -11,6 +11,8 @@
 
 namespace ccnbd::cli
 {
+namespace
+{
 void add_geometry(CLI::App& app, Common& common)
 {
   struct Options
@@ -72,4 +74,7 @@ void add_geometry(CLI::App& app, Common& common)
     }
   });
 }
+} // namespace
+
+static const Registrar registrar("10-geometry", add_geometry);
 } // namespace ccnbd::cli

@@ -10,6 +10,8 @@
 
 namespace ccnbd::cli
 {
+namespace
+{
 void add_kic(CLI::App& app, Common& common)
 {
   struct Options
@@ -40,4 +42,7 @@ void add_kic(CLI::App& app, Common& common)
     }
   });
 }
+} // namespace
+
+static const Registrar registrar("20-kic", add_kic);
 } // namespace ccnbd::cli

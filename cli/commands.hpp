@@ -1,8 +1,13 @@
-// The `ccnbd` subcommands. Each file adds one subcommand to the application.
+// The `ccnbd` subcommands. Each cmd_*.cpp file adds one subcommand through a static registrar,
+// so a new command is one new file (cli/CMakeLists.txt picks up cmd_*.cpp):
+//   static const ccnbd::cli::Registrar reg("20-kic", [](CLI::App& app, Common& c) { ... });
+// The key orders the commands in --help.
 #pragma once
 
 #include <CLI/CLI.hpp>
 
+#include <functional>
+#include <map>
 #include <string>
 
 namespace ccnbd::cli
@@ -14,7 +19,13 @@ struct Common
   std::string command_line;
 };
 
-void add_kic(CLI::App& app, Common& common);
-void add_geometry(CLI::App& app, Common& common);
-void add_dem(CLI::App& app, Common& common);
+using AddCommand = std::function<void(CLI::App&, Common&)>;
+
+/// All registered commands, ordered by key.
+std::map<std::string, AddCommand>& registry();
+
+struct Registrar
+{
+  Registrar(const std::string& key, AddCommand add) { registry().emplace(key, std::move(add)); }
+};
 } // namespace ccnbd::cli

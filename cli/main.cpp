@@ -7,6 +7,15 @@
 
 #include <iostream>
 
+namespace ccnbd::cli
+{
+std::map<std::string, AddCommand>& registry()
+{
+  static std::map<std::string, AddCommand> r;
+  return r;
+}
+} // namespace ccnbd::cli
+
 int main(int argc, char** argv)
 {
   using namespace ccnbd;
@@ -24,9 +33,8 @@ int main(int argc, char** argv)
   app.add_flag("-q,--quiet", common.quiet, "no progress or info messages (warnings still shown)");
   app.parse_complete_callback([&] { log::set_quiet(common.quiet); });
 
-  cli::add_kic(app, common);
-  cli::add_geometry(app, common);
-  cli::add_dem(app, common);
+  for (auto& [key, add] : cli::registry())
+    add(app, common);
 
   try
   {

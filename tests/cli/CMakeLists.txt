@@ -10,7 +10,7 @@ function(ccnbd_cli_test name)
                    -DWORKDIR=${work}/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
 endfunction()
 
-ccnbd_cli_test(help RC 0 OUT "kic.*geometry.*dem" CMD --help)
+ccnbd_cli_test(help RC 0 OUT "geometry.*kic.*dem" CMD --help)
 ccnbd_cli_test(no_command RC nonzero OUT "subcommand" CMD)
 ccnbd_cli_test(kic_help RC 0 OUT "Y\\*_min.*--specimens.*--json" CMD kic --help)
 ccnbd_cli_test(kic_dazhou RC 0 OUT "C-35 +wang2013 +1.092 +0.7" FILE ${work}/kic_dazhou/kic.json
