@@ -1,0 +1,105 @@
+#include "ccnbd/core/csv.hpp"
+
+#include "ccnbd/core/error.hpp"
+#include "ccnbd/core/numbers.hpp"
+
+#include <fstream>
+#include <sstream>
+
+namespace ccnbd
+{
+namespace
+{
+std::vector<std::string> split(const std::string& line)
+{
+  std::vector<std::string> out;
+  std::string              cell;
+  std::istringstream       is(line);
+  while (std::getline(is, cell, ','))
+    out.push_back(trim(cell));
+  if (!line.empty() && line.back() == ',')
+    out.emplace_back();
+  return out;
+}
+} // namespace
+
+std::size_t CsvTable::column(const std::string& name) const
+{
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    if (columns[i] == name)
+      return i;
+  std::string have;
+  for (const auto& c : columns)
+    have += (have.empty() ? "" : ", ") + c;
+  throw InputError(path + ": no column '" + name + "' (columns: " + have + ")");
+}
+
+int CsvTable::find_column(const std::vector<std::string>& names) const
+{
+  for (const auto& n : names)
+    for (std::size_t i = 0; i < columns.size(); ++i)
+      if (columns[i] == n)
+        return static_cast<int>(i);
+  return -1;
+}
+
+std::vector<double> CsvTable::values(const std::string& name) const
+{
+  const auto          c = column(name);
+  std::vector<double> v;
+  v.reserve(rows.size());
+  for (const auto& r : rows)
+    v.push_back(r[c]);
+  return v;
+}
+
+CsvTable parse_csv_table(const std::string& text, const std::string& path)
+{
+  CsvTable t;
+  t.path = path;
+  std::istringstream in(text);
+  std::string        raw;
+  int                lineno = 0;
+  while (std::getline(in, raw))
+  {
+    ++lineno;
+    const std::string line = trim(raw);
+    if (line.empty() || line[0] == '#')
+      continue;
+    auto cells = split(line);
+    if (t.columns.empty())
+    {
+      t.columns = cells;
+      continue;
+    }
+    if (cells.size() != t.columns.size())
+      throw InputError(path + ":" + std::to_string(lineno) + ": row has " +
+                       std::to_string(cells.size()) + " fields, the header has " +
+                       std::to_string(t.columns.size()));
+    std::vector<double> row;
+    for (std::size_t i = 0; i < cells.size(); ++i)
+    {
+      const auto v = parse_finite_double(cells[i]);
+      if (!v)
+        throw InputError(path + ":" + std::to_string(lineno) + ": field '" + t.columns[i] +
+                         "': value '" + cells[i] + "' is not a finite number");
+      row.push_back(*v);
+    }
+    t.rows.push_back(std::move(row));
+    t.lines.push_back(lineno);
+  }
+  if (t.columns.empty())
+    throw InputError(path + ": empty table (no header line)");
+  return t;
+}
+
+CsvTable read_csv_table(const std::string& path)
+{
+  std::ifstream in(path);
+  if (!in)
+    throw InputError(path + ": cannot open the table");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_csv_table(ss.str(), path);
+}
+} // namespace ccnbd

@@ -1,0 +1,272 @@
+#include "ccnbd/core/svg_plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+namespace ccnbd::svg
+{
+namespace
+{
+const char* palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
+                         "#8c564b", "#e377c2", "#7f7f7f", "#17becf", "#bcbd22"};
+
+std::string esc(const std::string& s)
+{
+  std::string o;
+  for (char c : s)
+    switch (c)
+    {
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '&':
+        o += "&amp;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
+    }
+  return o;
+}
+
+std::string num(double v)
+{
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", v);
+  return b;
+}
+
+std::string tick_label(double v, double step)
+{
+  char b[32];
+  if (v != 0 && (std::abs(v) >= 1e5 || std::abs(v) < 1e-3))
+    std::snprintf(b, sizeof b, "%.3g", v);
+  else
+  {
+    const int digits = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
+    std::snprintf(b, sizeof b, "%.*f", digits, v);
+  }
+  return b;
+}
+
+struct Frame
+{
+  double x0, y0, w, h;               // plot area in pixels
+  double xmin, xmax, ymin, ymax;     // data range
+  double px(double x) const { return x0 + (x - xmin) / (xmax - xmin) * w; }
+  double py(double y) const { return y0 + h - (y - ymin) / (ymax - ymin) * h; }
+};
+
+void header(std::ostringstream& os, int W, int H, const std::string& title)
+{
+  os << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
+     << "\" viewBox=\"0 0 " << W << " " << H
+     << "\" font-family=\"sans-serif\" font-size=\"13\">\n<rect width=\"100%\" height=\"100%\" "
+        "fill=\"white\"/>\n";
+  os << "<text x=\"" << W / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\" "
+        "font-weight=\"bold\">"
+     << esc(title) << "</text>\n";
+}
+
+void axes(std::ostringstream& os, const Frame& f, const std::string& xl, const std::string& yl,
+          bool xticks)
+{
+  os << "<rect x=\"" << num(f.x0) << "\" y=\"" << num(f.y0) << "\" width=\"" << num(f.w)
+     << "\" height=\"" << num(f.h) << "\" fill=\"none\" stroke=\"black\"/>\n";
+  const auto yt = nice_ticks(f.ymin, f.ymax);
+  for (double t : yt)
+  {
+    if (t < f.ymin - 1e-12 * std::abs(f.ymax - f.ymin) || t > f.ymax + 1e-12 * std::abs(f.ymax))
+      continue;
+    os << "<line x1=\"" << num(f.x0) << "\" x2=\"" << num(f.x0 + f.w) << "\" y1=\"" << num(f.py(t))
+       << "\" y2=\"" << num(f.py(t)) << "\" stroke=\"#e0e0e0\"/>\n";
+    os << "<text x=\"" << num(f.x0 - 6) << "\" y=\"" << num(f.py(t) + 4)
+       << "\" text-anchor=\"end\">" << tick_label(t, yt.size() > 1 ? yt[1] - yt[0] : 1)
+       << "</text>\n";
+  }
+  if (xticks)
+  {
+    const auto xt = nice_ticks(f.xmin, f.xmax);
+    for (double t : xt)
+    {
+      if (t < f.xmin - 1e-12 * std::abs(f.xmax - f.xmin) || t > f.xmax + 1e-12 * std::abs(f.xmax))
+        continue;
+      os << "<line y1=\"" << num(f.y0) << "\" y2=\"" << num(f.y0 + f.h) << "\" x1=\"" << num(f.px(t))
+         << "\" x2=\"" << num(f.px(t)) << "\" stroke=\"#e0e0e0\"/>\n";
+      os << "<text x=\"" << num(f.px(t)) << "\" y=\"" << num(f.y0 + f.h + 18)
+         << "\" text-anchor=\"middle\">" << tick_label(t, xt.size() > 1 ? xt[1] - xt[0] : 1)
+         << "</text>\n";
+    }
+  }
+  os << "<text x=\"" << num(f.x0 + f.w / 2) << "\" y=\"" << num(f.y0 + f.h + 40)
+     << "\" text-anchor=\"middle\">" << esc(xl) << "</text>\n";
+  os << "<text transform=\"translate(" << num(f.x0 - 58) << "," << num(f.y0 + f.h / 2)
+     << ") rotate(-90)\" text-anchor=\"middle\">" << esc(yl) << "</text>\n";
+}
+
+void legend(std::ostringstream& os, const Frame& f, const std::vector<std::string>& labels,
+            const std::vector<std::string>& colors, const std::vector<bool>& dashed)
+{
+  double y = f.y0 + 16;
+  for (std::size_t i = 0; i < labels.size(); ++i)
+  {
+    if (labels[i].empty())
+      continue;
+    const double x = f.x0 + f.w + 12;
+    os << "<line x1=\"" << num(x) << "\" x2=\"" << num(x + 22) << "\" y1=\"" << num(y - 4)
+       << "\" y2=\"" << num(y - 4) << "\" stroke=\"" << colors[i] << "\" stroke-width=\"3\""
+       << (dashed[i] ? " stroke-dasharray=\"6,4\"" : "") << "/>\n";
+    os << "<text x=\"" << num(x + 28) << "\" y=\"" << num(y) << "\">" << esc(labels[i])
+       << "</text>\n";
+    y += 20;
+  }
+}
+
+void widen(double& lo, double& hi)
+{
+  if (!(hi > lo))
+  {
+    const double d = lo == 0 ? 1.0 : 0.05 * std::abs(lo);
+    lo -= d;
+    hi += d;
+  }
+}
+} // namespace
+
+std::vector<double> nice_ticks(double lo, double hi, int target)
+{
+  widen(lo, hi);
+  const double raw  = (hi - lo) / std::max(1, target);
+  const double mag  = std::pow(10.0, std::floor(std::log10(raw)));
+  const double norm = raw / mag;
+  const double step = (norm < 1.5 ? 1 : norm < 3.5 ? 2 : norm < 7.5 ? 5 : 10) * mag;
+  std::vector<double> t;
+  for (long k = static_cast<long>(std::ceil(lo / step - 1e-9)); k * step <= hi + 1e-9 * step; ++k)
+    t.push_back(k * step);
+  return t;
+}
+
+std::string to_svg(const Plot& p)
+{
+  std::ostringstream os;
+  header(os, p.width, p.height, p.title);
+  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
+  for (const auto& s : p.series)
+    for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
+    {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]))
+        continue;
+      xmin = std::min(xmin, s.x[i]);
+      xmax = std::max(xmax, s.x[i]);
+      ymin = std::min(ymin, s.y[i]);
+      ymax = std::max(ymax, s.y[i]);
+    }
+  if (!std::isfinite(xmin))
+    xmin = 0, xmax = 1, ymin = 0, ymax = 1;
+  const double padx = 0.03 * (xmax - xmin), pady = 0.05 * (ymax - ymin);
+  Frame f{80, 40, p.width - 80.0 - 190.0, p.height - 40.0 - 60.0, p.xmin.value_or(xmin - padx),
+          p.xmax.value_or(xmax + padx), p.ymin.value_or(ymin - pady), p.ymax.value_or(ymax + pady)};
+  widen(f.xmin, f.xmax);
+  widen(f.ymin, f.ymax);
+  if (p.equal_aspect)
+  {
+    // Shrink the frame so that one data unit has the same length on both axes.
+    const double sx = f.w / (f.xmax - f.xmin), sy = f.h / (f.ymax - f.ymin), s = std::min(sx, sy);
+    f.w = s * (f.xmax - f.xmin);
+    f.h = s * (f.ymax - f.ymin);
+  }
+  axes(os, f, p.xlabel, p.ylabel, true);
+  std::vector<std::string> labels, colors;
+  std::vector<bool>        dashed;
+  os << "<clipPath id=\"c\"><rect x=\"" << num(f.x0) << "\" y=\"" << num(f.y0) << "\" width=\""
+     << num(f.w) << "\" height=\"" << num(f.h) << "\"/></clipPath>\n<g clip-path=\"url(#c)\">\n";
+  for (std::size_t k = 0; k < p.series.size(); ++k)
+  {
+    const auto&       s     = p.series[k];
+    const std::string color = s.color.empty() ? palette[k % 10] : s.color;
+    if (s.style != Series::Style::points)
+    {
+      os << "<polyline fill=\"none\" stroke=\"" << color << "\" stroke-width=\"2\""
+         << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << " points=\"";
+      for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
+        if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]))
+          os << num(f.px(s.x[i])) << "," << num(f.py(s.y[i])) << " ";
+      os << "\"/>\n";
+    }
+    if (s.style != Series::Style::line)
+      for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
+        if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]))
+          os << "<circle cx=\"" << num(f.px(s.x[i])) << "\" cy=\"" << num(f.py(s.y[i]))
+             << "\" r=\"2.5\" fill=\"" << color << "\"/>\n";
+    labels.push_back(s.label);
+    colors.push_back(color);
+    dashed.push_back(s.dashed);
+  }
+  os << "</g>\n";
+  legend(os, f, labels, colors, dashed);
+  os << "</svg>\n";
+  return os.str();
+}
+
+std::string to_svg(const BarChart& c)
+{
+  std::ostringstream os;
+  header(os, c.width, c.height, c.title);
+  double ymax = 0;
+  for (const auto& g : c.groups)
+    for (std::size_t i = 0; i < g.values.size(); ++i)
+      if (std::isfinite(g.values[i]))
+        ymax = std::max(ymax, g.values[i] + (i < g.errors.size() ? g.errors[i] : 0.0));
+  for (const auto& r : c.reference_lines)
+    ymax = std::max(ymax, r.first);
+  Frame f{80, 40, c.width - 80.0 - 220.0, c.height - 40.0 - 60.0, 0, 1, 0, 1.1 * ymax};
+  widen(f.ymin, f.ymax);
+  axes(os, f, "", c.ylabel, false);
+  const std::size_t nc = c.categories.size(), ng = std::max<std::size_t>(1, c.groups.size());
+  const double      slot = f.w / std::max<std::size_t>(1, nc), bw = 0.8 * slot / ng;
+  std::vector<std::string> labels, colors;
+  for (std::size_t k = 0; k < c.groups.size(); ++k)
+  {
+    const auto&       g     = c.groups[k];
+    const std::string color = g.color.empty() ? palette[k % 10] : g.color;
+    for (std::size_t i = 0; i < std::min(nc, g.values.size()); ++i)
+    {
+      if (!std::isfinite(g.values[i]))
+        continue;
+      const double x = f.x0 + i * slot + 0.1 * slot + k * bw;
+      os << "<rect x=\"" << num(x) << "\" y=\"" << num(f.py(g.values[i])) << "\" width=\""
+         << num(bw * 0.92) << "\" height=\"" << num(f.py(0) - f.py(g.values[i])) << "\" fill=\""
+         << color << "\"/>\n";
+      if (i < g.errors.size() && g.errors[i] > 0)
+      {
+        const double xc = x + 0.46 * bw, lo = f.py(g.values[i] - g.errors[i]),
+                     hi = f.py(g.values[i] + g.errors[i]);
+        os << "<path d=\"M" << num(xc) << "," << num(lo) << "V" << num(hi) << "M" << num(xc - 4)
+           << "," << num(lo) << "h8M" << num(xc - 4) << "," << num(hi)
+           << "h8\" stroke=\"black\" fill=\"none\"/>\n";
+      }
+    }
+    labels.push_back(g.label);
+    colors.push_back(color);
+  }
+  for (std::size_t i = 0; i < nc; ++i)
+    os << "<text x=\"" << num(f.x0 + (i + 0.5) * slot) << "\" y=\"" << num(f.y0 + f.h + 18)
+       << "\" text-anchor=\"middle\">" << esc(c.categories[i]) << "</text>\n";
+  for (const auto& [v, label] : c.reference_lines)
+    os << "<line x1=\"" << num(f.x0) << "\" x2=\"" << num(f.x0 + f.w) << "\" y1=\"" << num(f.py(v))
+       << "\" y2=\"" << num(f.py(v)) << "\" stroke=\"black\" stroke-dasharray=\"6,4\"/>\n<text x=\""
+       << num(f.x0 + f.w - 4) << "\" y=\"" << num(f.py(v) - 5) << "\" text-anchor=\"end\">"
+       << esc(label) << "</text>\n";
+  legend(os, f, labels, colors, std::vector<bool>(labels.size(), false));
+  os << "</svg>\n";
+  return os.str();
+}
+} // namespace ccnbd::svg
