@@ -29,6 +29,7 @@ int main(int argc, char** argv)
                "Files hold SI units unless a column or option name says otherwise (e.g. R_mm: "
                "millimetres). Run 'ccnbd <command> --help' for each command."};
   app.require_subcommand(1);
+  app.fallthrough(); // global options (--quiet) may follow the command
   app.set_version_flag("--version", version_string());
   app.add_flag("-q,--quiet", common.quiet, "no progress or info messages (warnings still shown)");
   app.parse_complete_callback([&] { log::set_quiet(common.quiet); });

@@ -126,6 +126,35 @@ std::vector<std::array<double, 2>> Outline::polygon() const
   return p;
 }
 
+std::vector<std::array<double, 2>> front_polyline(const Outline&                 o,
+                                                  const meshes::ChevronGeometry& g,
+                                                  int                            side)
+{
+  const auto&                        f = side > 0 ? o.front_pos : o.front_neg;
+  const auto&                        c = side > 0 ? o.events_pos : o.events_neg;
+  std::vector<std::array<double, 2>> p;
+  const double                       sign = side > 0 ? 1.0 : -1.0;
+  for (std::size_t k = 0; k < o.z.size(); ++k)
+  {
+    if (c[k] == 0 || f[k] <= g.notch_half_length(o.z[k]))
+      continue;
+    if (p.empty()) // where this front meets the notch edge below the slice centre
+    {
+      const double ze = -g.ligament_half_width(f[k]);
+      if (ze < o.z[k])
+        p.push_back({sign * f[k], ze});
+    }
+    p.push_back({sign * f[k], o.z[k]});
+  }
+  if (!p.empty())
+  {
+    const double xf = std::abs(p.back()[0]), ze = g.ligament_half_width(xf);
+    if (ze > p.back()[1])
+      p.push_back({p.back()[0], ze});
+  }
+  return p;
+}
+
 double polygon_area(const std::vector<std::array<double, 2>>& p)
 {
   double s = 0;

@@ -141,6 +141,8 @@ void widen(double& lo, double& hi)
 }
 } // namespace
 
+std::string palette_color(std::size_t k) { return palette[k % 10]; }
+
 std::vector<double> nice_ticks(double lo, double hi, int target)
 {
   widen(lo, hi);

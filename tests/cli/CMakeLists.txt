@@ -33,3 +33,12 @@ ccnbd_cli_test(dem_material_table2 RC 0 OUT "wrote .*used.toml"
                FILE ${work}/dem_material_table2/used.toml
                CMD dem material --material ${data}/materials/dazhou-sandstone-table2.toml
                    --out ${work}/dem_material_table2/used.toml)
+ccnbd_cli_test(gmethod_help RC 0 OUT "G-method.*--E.*--nu" CMD gmethod --help)
+ccnbd_cli_test(gmethod_no_dir RC nonzero OUT "does not exist|Directory does not exist"
+               CMD gmethod ${work}/no-such-run --E 3.66 --nu 0.28)
+ccnbd_cli_test(gmethod_bad_nu RC nonzero OUT "--nu"
+               CMD gmethod ${CMAKE_CURRENT_SOURCE_DIR} --E 3.66 --nu 0.7)
+ccnbd_cli_test(gmethod_no_energy RC 2 OUT "ae_events.csv: cannot open"
+               NOFILE ${work}/gmethod_no_energy/out/gmethod.json
+               CMD gmethod ${CMAKE_CURRENT_SOURCE_DIR} --E 3.66 --nu 0.28 --specimens ${data}/dazhou-ccnbd.csv
+                   --specimen C-8 --out ${work}/gmethod_no_energy/out)

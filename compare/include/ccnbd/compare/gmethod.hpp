@@ -57,6 +57,13 @@ struct Outline
   std::vector<std::array<double, 2>> polygon() const;
 };
 
+/// The front of one side (+1: x > 0, -1: x < 0) as a polyline (x, z) across the cracked slices,
+/// ending on the notch edge (where the front x_f meets it, at |z| = b(x_f)/2); empty if no slice
+/// of that side is cracked. x keeps its sign.
+std::vector<std::array<double, 2>> front_polyline(const Outline&                 o,
+                                                  const meshes::ChevronGeometry& g,
+                                                  int                            side);
+
 /// Outline of the events (all of them: filter by step before calling).
 Outline detect_outline(const std::vector<AeEvent>&     events,
                        const meshes::ChevronGeometry& geometry,

@@ -51,6 +51,8 @@ struct BarChart
 };
 
 std::string to_svg(const Plot& p);
+/// The k-th colour of the default palette (series without a colour get palette_color(index)).
+std::string palette_color(std::size_t k);
 std::string to_svg(const BarChart& c);
 
 /// "Nice" tick positions covering [lo, hi] (steps of 1, 2 or 5 times a power of ten).

@@ -1,0 +1,64 @@
+// `ccnbd gmethod DIR`: the G-method applied to a DEM run directory (docs/gmethod.md).
+//   DIR/ae_events.csv  one row per broken bond: step, x_m, y_m, z_m (more columns are ignored)
+//   DIR/energy.csv     step, force_N and either E_s_J or E_w_J, E_c_J, E_b_J, E_k_J, E_f_J
+//                      (Eq. 8: E_s = E_w - (E_c + E_b + E_k + E_f))
+#pragma once
+
+#include "ccnbd/compare/gmethod.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace ccnbd::compare
+{
+struct GMethodOptions
+{
+  OutlineRule rule;
+  int         n_groups       = 7;
+  int         min_half_width = 5;
+  double      max_fraction   = 0.9;
+  double      E  = 0; ///< Young's modulus of the bonded material [Pa]
+  double      nu = 0; ///< Poisson's ratio
+  std::string elastic_source; ///< where E and nu come from (stated in the output)
+  int         min_events = 50; ///< fewer AE events in the whole run: warning
+};
+
+/// One of the paper's six stages (Fig. 5 and 6): 60, 75, 90, 95, 100 % of the peak force before
+/// the peak, and 95 % after it.
+struct Stage
+{
+  std::string name;
+  int         sample = -1; ///< index into the energy samples, -1 if the run never got there
+  Outline     outline;
+};
+
+struct GMethodReport
+{
+  std::vector<EnergySample> samples; ///< with the fracture area filled in
+  GMethodResult             regression;
+  std::vector<Stage>        stages;
+  double                    kic_plane_strain = 0, kic_plane_stress = 0; ///< [Pa*m^0.5]
+  std::size_t               n_events = 0;
+  std::vector<std::string>  warnings;
+};
+
+GMethodReport run_gmethod(std::vector<AeEvent>           events,
+                          std::vector<EnergySample>      samples,
+                          const meshes::ChevronGeometry& geometry,
+                          const GMethodOptions&          options);
+
+/// Reads DIR/ae_events.csv and DIR/energy.csv (InputError on missing files or columns).
+std::vector<AeEvent>      read_ae_events(const std::string& path);
+std::vector<EnergySample> read_energy_samples(const std::string& path);
+
+/// gmethod.json, energy_area.csv, fronts.csv (the six stages), critical_front.csv (the front at
+/// peak as a polyline for `ccnbd mesh --front`), fronts.svg (Fig. 6), energy_area.svg (Fig. 7).
+void write_gmethod_outputs(const GMethodReport&           r,
+                           const GMethodOptions&          options,
+                           const meshes::ChevronGeometry& geometry,
+                           const std::string&             out_dir,
+                           const std::string&             command_line);
+nlohmann::json to_json(const GMethodReport& r, const GMethodOptions& options);
+} // namespace ccnbd::compare
