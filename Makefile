@@ -20,8 +20,9 @@ build: deps
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
 
-# The main job. Until `ccnbd report` exists it runs the parts of the pipeline that exist.
+# The main job: the comparison report for the Dazhou sandstone specimens (default resolution).
 report: build
+	$(CCNBD) report --specimens data/dazhou-ccnbd.csv --out $(OUT)
 	$(CCNBD) geometry --specimens data/dazhou-ccnbd.csv --json $(OUT)/geometry.json
 	$(CCNBD) kic --specimens data/dazhou-ccnbd.csv --json $(OUT)/kic.json
 	$(CCNBD) dem material --material data/materials/dazhou-sandstone-table2.toml --out $(OUT)/dem-material.toml

@@ -42,3 +42,40 @@ ccnbd_cli_test(gmethod_no_energy RC 2 OUT "ae_events.csv: cannot open"
                NOFILE ${work}/gmethod_no_energy/out/gmethod.json
                CMD gmethod ${CMAKE_CURRENT_SOURCE_DIR} --E 3.66 --nu 0.28 --specimens ${data}/dazhou-ccnbd.csv
                    --specimen C-8 --out ${work}/gmethod_no_energy/out)
+
+# ccnbd mesh (meshes/): the default 1/8 STCA mesh, a straight polyline front, errors write nothing.
+set(mesh_data ${PROJECT_SOURCE_DIR}/tests/meshes/data)
+ccnbd_cli_test(mesh_eighth RC 0 OUT "C-8: eighth model, straight crack: .* tets"
+               FILE ${work}/mesh_eighth/out/ccnbd.json
+               CMD mesh --specimens ${data}/dazhou-ccnbd.csv --specimen C-8 --model eighth
+                   --crack-length-alpha 0.5 --h-front 1 --h-global 8 --out ${work}/mesh_eighth/out)
+ccnbd_cli_test(mesh_front_csv RC 0 OUT "polyline crack: .*front length 5\\.00099 mm"
+               FILE ${work}/mesh_front_csv/out/c8.msh
+               CMD mesh --specimens ${data}/dazhou-ccnbd.csv --specimen C-8 --h-front 1
+                   --front ${mesh_data}/front-straight-c8-alpha0.5.csv --out ${work}/mesh_front_csv/out
+                   --name c8)
+ccnbd_cli_test(mesh_front_leaves_ligament RC 2 OUT "front-leaves-ligament.csv: front point 1 .* leaves the ligament"
+               NOFILE ${work}/mesh_front_leaves_ligament/out/ccnbd
+               CMD mesh --specimens ${data}/dazhou-ccnbd.csv --specimen C-8
+                   --front ${mesh_data}/front-leaves-ligament.csv --out ${work}/mesh_front_leaves_ligament/out)
+ccnbd_cli_test(mesh_bad_alpha RC 2 OUT "crack length a = 33\\.21 mm must lie strictly between a0"
+               NOFILE ${work}/mesh_bad_alpha/out/ccnbd
+               CMD mesh --specimens ${data}/dazhou-ccnbd.csv --specimen C-8 --crack-length-alpha 0.9
+                   --out ${work}/mesh_bad_alpha/out)
+ccnbd_cli_test(mesh_wide_kerf RC 2 OUT "kerf_width = 12 mm is out of range"
+               NOFILE ${work}/mesh_wide_kerf/out/ccnbd
+               CMD mesh --specimens ${data}/dazhou-ccnbd.csv --specimen C-8 --crack-length-alpha 0.5
+                   --kerf-width 12 --out ${work}/mesh_wide_kerf/out)
+ccnbd_cli_test(mesh_unknown_specimen RC 2 OUT "--specimen: value 'C-99' is not in .*valid: C-1, C-8"
+               CMD mesh --specimens ${data}/dazhou-ccnbd.csv --specimen C-99 --notch
+                   --out ${work}/mesh_unknown_specimen/out)
+ccnbd_cli_test(report_dazhou RC 0 OUT "wrote .*report.html" FILE ${work}/report_dazhou/out/report.html
+               CMD report --specimens ${data}/dazhou-ccnbd.csv --out ${work}/report_dazhou/out)
+ccnbd_cli_test(report_bad_row RC 2 OUT "bad_radius.csv:3: field 'R_mm'"
+               NOFILE ${work}/report_bad_row/out
+               CMD report --specimens ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_radius.csv
+                   --reference ${data}/reference-kic.csv --out ${work}/report_bad_row/out)
+ccnbd_cli_test(dem_run_help RC 0 OUT "force_displacement.csv.*--out.*--threads.*--resume"
+               CMD dem run --help)
+ccnbd_cli_test(dem_run_missing_scene RC nonzero OUT "does not exist"
+               CMD dem run ${work}/none.toml --out ${work}/dem_run_missing_scene)
