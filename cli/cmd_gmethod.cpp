@@ -82,7 +82,8 @@ void add_gmethod(CLI::App& app, Common& common)
   cmd->callback([opt, &common] {
     const auto g      = geometry_of_run(opt->dir, opt->specimens, opt->specimen);
     auto       events = compare::read_ae_events(opt->dir + "/ae_events.csv");
-    auto       energy = compare::read_energy_samples(opt->dir + "/energy.csv");
+    auto       energy = compare::read_energy_samples(opt->dir + "/energy.csv",
+                                                        opt->dir + "/force_displacement.csv");
     opt->g.E          = 1e9 * opt->E_GPa;
     opt->g.nu         = opt->nu;
     opt->g.elastic_source = "given on the command line (--E, --nu)";

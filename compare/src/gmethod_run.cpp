@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 namespace ccnbd::compare
@@ -35,10 +36,30 @@ std::vector<AeEvent> read_ae_events(const std::string& path)
   return ev;
 }
 
-std::vector<EnergySample> read_energy_samples(const std::string& path)
+std::vector<EnergySample> read_energy_samples(const std::string& path, const std::string& force_path)
 {
   const auto t  = read_csv_table(path);
-  const int  cs = require(t, {"step"}), cf = require(t, {"force_N", "platen_force_N"});
+  const int  cs = require(t, {"step"});
+  int        cf = t.find_column({"force_N", "platen_force_N"});
+  // Forces from a separate force-displacement table, by step.
+  std::vector<std::pair<long, double>> forces;
+  if (cf < 0)
+  {
+    if (force_path.empty())
+      require(t, {"force_N"}); // throws
+    const auto f  = read_csv_table(force_path);
+    const int  fs = require(f, {"step"}), ff = require(f, {"force_N", "platen_force_N"});
+    for (const auto& r : f.rows)
+      forces.emplace_back(static_cast<long>(r[fs]), r[ff]);
+    std::stable_sort(forces.begin(), forces.end());
+    if (forces.empty())
+      throw InputError(force_path + ": no rows");
+  }
+  const auto force_at = [&](long step) {
+    auto it = std::upper_bound(forces.begin(), forces.end(),
+                               std::make_pair(step, std::numeric_limits<double>::infinity()));
+    return it == forces.begin() ? forces.front().second : std::prev(it)->second;
+  };
   const int  ces = t.find_column({"E_s_J", "fracture_energy_J"});
   std::vector<int> parts;
   if (ces < 0)
@@ -49,7 +70,7 @@ std::vector<EnergySample> read_energy_samples(const std::string& path)
   {
     EnergySample e;
     e.step  = static_cast<long>(r[cs]);
-    e.force = r[cf];
+    e.force = cf >= 0 ? r[cf] : force_at(e.step);
     e.fracture_energy =
       ces >= 0 ? r[ces] : r[parts[0]] - (r[parts[1]] + r[parts[2]] + r[parts[3]] + r[parts[4]]);
     s.push_back(e);

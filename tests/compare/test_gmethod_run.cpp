@@ -111,6 +111,17 @@ TEST(GMethodRun, WritesItsOutputsAndReadsThemBack)
   const auto samples = read_energy_samples((dir / "energy.csv").string());
   ASSERT_EQ(events.size(), run.events.size());
   EXPECT_NEAR(samples[100].fracture_energy, run.samples[100].fracture_energy, 1e-12);
+  {
+    // The DEM's layout: forces in force_displacement.csv, sampled more often than energies.
+    std::ofstream en(dir / "energy2.csv"), fd(dir / "fd.csv");
+    en << "step,E_s_J\n10,1\n20,2\n";
+    fd << "step,force_N\n0,0\n5,50\n10,100\n15,150\n25,250\n";
+  }
+  const auto joined = read_energy_samples((dir / "energy2.csv").string(), (dir / "fd.csv").string());
+  ASSERT_EQ(joined.size(), 2u);
+  EXPECT_DOUBLE_EQ(joined[0].force, 100);
+  EXPECT_DOUBLE_EQ(joined[1].force, 150); // nearest earlier step
+  EXPECT_THROW(read_energy_samples((dir / "energy2.csv").string()), InputError);
   const auto r = run_gmethod(events, samples, geo, options());
   write_gmethod_outputs(r, options(), geo, (dir / "out").string(), "test");
   for (const char* f : {"gmethod.json", "energy_area.csv", "fronts.csv", "critical_front.csv",

@@ -1,7 +1,9 @@
 // `ccnbd gmethod DIR`: the G-method applied to a DEM run directory (docs/gmethod.md).
 //   DIR/ae_events.csv  one row per broken bond: step, x_m, y_m, z_m (more columns are ignored)
-//   DIR/energy.csv     step, force_N and either E_s_J or E_w_J, E_c_J, E_b_J, E_k_J, E_f_J
-//                      (Eq. 8: E_s = E_w - (E_c + E_b + E_k + E_f))
+//   DIR/energy.csv     step, either E_s_J or E_w_J, E_c_J, E_b_J, E_k_J, E_f_J
+//                      (Eq. 8: E_s = E_w - (E_c + E_b + E_k + E_f)), and force_N; without
+//                      force_N the force comes from DIR/force_displacement.csv (step, force_N)
+//                      at the same or the nearest earlier step
 #pragma once
 
 #include "ccnbd/compare/gmethod.hpp"
@@ -51,7 +53,8 @@ GMethodReport run_gmethod(std::vector<AeEvent>           events,
 
 /// Reads DIR/ae_events.csv and DIR/energy.csv (InputError on missing files or columns).
 std::vector<AeEvent>      read_ae_events(const std::string& path);
-std::vector<EnergySample> read_energy_samples(const std::string& path);
+std::vector<EnergySample> read_energy_samples(const std::string& path,
+                                              const std::string& force_path = "");
 
 /// gmethod.json, energy_area.csv, fronts.csv (the six stages), critical_front.csv (the front at
 /// peak as a polyline for `ccnbd mesh --front`), fronts.svg (Fig. 6), energy_area.svg (Fig. 7).
