@@ -54,7 +54,9 @@ Outline detect_outline(const std::vector<AeEvent>&     events,
       gaps.push_back(v[i].first - (i ? v[i - 1].first : 0.0));
   }
   Outline o;
-  if (!gaps.empty())
+  if (rule.max_gap > 0)
+    o.max_gap = rule.max_gap;
+  else if (!gaps.empty())
   {
     std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
     o.max_gap = rule.gap_factor * gaps[gaps.size() / 2];

@@ -31,8 +31,8 @@ std::vector<AeEvent> read_ae_events(const std::string& path)
   const int  cs = require(t, {"step"}), cx = require(t, {"x_m"}), cy = require(t, {"y_m"}),
             cz = require(t, {"z_m"});
   std::vector<AeEvent> ev;
-  for (const auto& r : t.rows)
-    ev.push_back({static_cast<long>(r[cs]), r[cx], r[cy], r[cz]});
+  for (std::size_t i = 0; i < t.rows.size(); ++i)
+    ev.push_back({static_cast<long>(t.at(i, cs)), t.at(i, cx), t.at(i, cy), t.at(i, cz)});
   return ev;
 }
 
@@ -49,8 +49,8 @@ std::vector<EnergySample> read_energy_samples(const std::string& path, const std
       require(t, {"force_N"}); // throws
     const auto f  = read_csv_table(force_path);
     const int  fs = require(f, {"step"}), ff = require(f, {"force_N", "platen_force_N"});
-    for (const auto& r : f.rows)
-      forces.emplace_back(static_cast<long>(r[fs]), r[ff]);
+    for (std::size_t i = 0; i < f.rows.size(); ++i)
+      forces.emplace_back(static_cast<long>(f.at(i, fs)), f.at(i, ff));
     std::stable_sort(forces.begin(), forces.end());
     if (forces.empty())
       throw InputError(force_path + ": no rows");
@@ -66,13 +66,14 @@ std::vector<EnergySample> read_energy_samples(const std::string& path, const std
     for (const char* n : {"E_w_J", "E_c_J", "E_b_J", "E_k_J", "E_f_J"})
       parts.push_back(require(t, {n}));
   std::vector<EnergySample> s;
-  for (const auto& r : t.rows)
+  for (std::size_t i = 0; i < t.rows.size(); ++i)
   {
     EnergySample e;
-    e.step  = static_cast<long>(r[cs]);
-    e.force = cf >= 0 ? r[cf] : force_at(e.step);
-    e.fracture_energy =
-      ces >= 0 ? r[ces] : r[parts[0]] - (r[parts[1]] + r[parts[2]] + r[parts[3]] + r[parts[4]]);
+    e.step            = static_cast<long>(t.at(i, cs));
+    e.force           = cf >= 0 ? t.at(i, cf) : force_at(e.step);
+    e.fracture_energy = ces >= 0 ? t.at(i, ces)
+                                 : t.at(i, parts[0]) - (t.at(i, parts[1]) + t.at(i, parts[2]) +
+                                                        t.at(i, parts[3]) + t.at(i, parts[4]));
     s.push_back(e);
   }
   return s;
@@ -97,16 +98,37 @@ GMethodReport run_gmethod(std::vector<AeEvent>           events,
   if (events.size() < static_cast<std::size_t>(opt.min_events))
     r.warnings.push_back("too few AE events: " + std::to_string(events.size()) + " (fewer than " +
                          std::to_string(opt.min_events) + "); the outline is unreliable");
+  // The spacing of events on the crack does not change as it grows (each bond across the
+  // plane breaks once), so the gap G of the outline rule is taken once, from all events, and
+  // kept for every sample: the outline then only grows with the events.
+  OutlineRule rule = opt.rule;
+  if (rule.max_gap <= 0)
+    rule.max_gap = detect_outline(events, g, opt.rule).max_gap;
+  r.max_gap = rule.max_gap;
   std::vector<AeEvent> upto;
   std::size_t          next = 0;
   std::vector<Outline> outlines;
+  double               area_max = 0;
   for (auto& s : samples)
   {
     while (next < events.size() && events[next].step <= s.step)
       upto.push_back(events[next++]);
-    outlines.push_back(detect_outline(upto, g, opt.rule));
-    s.area = outlines.back().cracked_area;
+    outlines.push_back(detect_outline(upto, g, rule));
+    const double a = outlines.back().cracked_area;
+    // A crack does not heal: the area is the running maximum of the outline's area.
+    if (a < area_max)
+    {
+      ++r.area_decreases;
+      r.max_area_drop = std::max(r.max_area_drop, 1.0 - a / area_max);
+    }
+    area_max = std::max(area_max, a);
+    s.area   = area_max;
   }
+  if (r.max_area_drop > 0.02)
+    r.warnings.push_back("the outline area fell " + std::to_string(r.area_decreases) +
+                         " times as events arrived (at most by " +
+                         std::to_string(100 * r.max_area_drop) +
+                         " %); the running maximum is used");
   r.samples    = samples;
   r.regression = regress_energy_area(samples, opt.n_groups, opt.min_half_width, opt.max_fraction);
   r.warnings.insert(r.warnings.end(), r.regression.warnings.begin(), r.regression.warnings.end());
@@ -172,6 +194,9 @@ nlohmann::json to_json(const GMethodReport& r, const GMethodOptions& o)
                        {"gap_factor", o.rule.gap_factor},
                        {"notch_area", "excluded: the area is the newly cracked area"}};
   j["n_events"]      = r.n_events;
+  j["outline_max_gap_m"] = r.max_gap;
+  j["raw_area_decreases"] = r.area_decreases;
+  j["raw_area_max_relative_drop"] = r.max_area_drop;
   j["E_Pa"]          = o.E;
   j["nu"]            = o.nu;
   j["elastic_source"] = o.elastic_source;

@@ -362,8 +362,12 @@ void write_report(Report& r, const std::string& dir, const std::string& command_
   for (std::size_t i = 0; i < r.methods.size(); ++i)
   {
     const auto&   m = r.methods[i];
-    svg::BarGroup g;
-    g.label = m.label;
+    svg::BarGroup g, paper;
+    g.label     = m.label;
+    g.color     = svg::palette_color(i);
+    paper.label = "paper: " + m.label;
+    paper.color = "#bbbbbb";
+    bool any_paper = false;
     for (const auto& s : r.set.specimens)
     {
       const auto& res = r.results[s.name][m.key];
@@ -371,16 +375,26 @@ void write_report(Report& r, const std::string& dir, const std::string& command_
       g.errors.push_back(0);
       csv << s.name << "," << m.key << "," << res.ystar << "," << (res.computed ? res.kic : 0.0)
           << "," << (res.computed ? 1 : 0) << "\n";
+      const auto it = m.paper_key.empty() ? s.kic_published.end() : s.kic_published.find(m.paper_key);
+      any_paper     = any_paper || it != s.kic_published.end();
+      paper.values.push_back(it != s.kic_published.end() ? it->second / 1e6 : std::nan(""));
+      paper.errors.push_back(0);
     }
     g.values.push_back(r.summary[i].n ? r.summary[i].mean / 1e6 : std::nan(""));
     g.errors.push_back(r.summary[i].sd / 1e6);
-    c.groups.push_back(g);
+    paper.values.push_back(r.summary[i].has_paper ? r.summary[i].paper_mean / 1e6 : std::nan(""));
+    paper.errors.push_back(0);
+    if (r.summary[i].n) // a method with no result would only leave a gap
+      c.groups.push_back(g);
+    if (any_paper)
+      c.groups.push_back(paper);
   }
   c.reference_lines.push_back({r.reference_kic / 1e6, "SCB " + fmt(r.reference_kic / 1e6, 2)});
   const std::string fig8 = svg::to_svg(c);
   r.figures.insert(r.figures.begin(),
-                   {"kic_by_method.svg", "K_IC of each specimen by each method, with the mean and "
-                                         "standard deviation per method and the SCB reference "
+                   {"kic_by_method.svg", "K_IC of each specimen by each method that ran, with the "
+                                         "mean and standard deviation per method, the values "
+                                         "published by Xu et al. (grey) and the SCB reference "
                                          "(dashed). Data: kic_by_method.csv."});
   write_file_atomic(dir + "/kic_by_method.svg", fig8);
   write_file_atomic(dir + "/kic_by_method.csv", csv.str());

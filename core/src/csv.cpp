@@ -3,6 +3,7 @@
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/numbers.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -43,13 +44,22 @@ int CsvTable::find_column(const std::vector<std::string>& names) const
   return -1;
 }
 
+double CsvTable::at(std::size_t i, std::size_t c) const
+{
+  const double v = rows.at(i).at(c);
+  if (std::isnan(v))
+    throw InputError(path + ":" + std::to_string(lines[i]) + ": field '" + columns[c] +
+                     "': value '" + text[i][c] + "' is not a finite number");
+  return v;
+}
+
 std::vector<double> CsvTable::values(const std::string& name) const
 {
   const auto          c = column(name);
   std::vector<double> v;
   v.reserve(rows.size());
-  for (const auto& r : rows)
-    v.push_back(r[c]);
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    v.push_back(at(i, c));
   return v;
 }
 
@@ -78,14 +88,9 @@ CsvTable parse_csv_table(const std::string& text, const std::string& path)
                        std::to_string(t.columns.size()));
     std::vector<double> row;
     for (std::size_t i = 0; i < cells.size(); ++i)
-    {
-      const auto v = parse_finite_double(cells[i]);
-      if (!v)
-        throw InputError(path + ":" + std::to_string(lineno) + ": field '" + t.columns[i] +
-                         "': value '" + cells[i] + "' is not a finite number");
-      row.push_back(*v);
-    }
+      row.push_back(parse_finite_double(cells[i]).value_or(std::nan("")));
     t.rows.push_back(std::move(row));
+    t.text.push_back(std::move(cells));
     t.lines.push_back(lineno);
   }
   if (t.columns.empty())

@@ -229,7 +229,7 @@ std::string to_svg(const BarChart& c)
         ymax = std::max(ymax, g.values[i] + (i < g.errors.size() ? g.errors[i] : 0.0));
   for (const auto& r : c.reference_lines)
     ymax = std::max(ymax, r.first);
-  Frame f{80, 40, c.width - 80.0 - 220.0, c.height - 40.0 - 60.0, 0, 1, 0, 1.1 * ymax};
+  Frame f{80, 40, c.width - 80.0 - 290.0, c.height - 40.0 - 60.0, 0, 1, 0, 1.1 * ymax};
   widen(f.ymin, f.ymax);
   axes(os, f, "", c.ylabel, false);
   const std::size_t nc = c.categories.size(), ng = std::max<std::size_t>(1, c.groups.size());

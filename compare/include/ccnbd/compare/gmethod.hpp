@@ -41,6 +41,7 @@ struct OutlineRule
   double quantile_lo = 0.75;
   int    min_events = 3;
   double gap_factor = 20.0;
+  double max_gap    = 0; ///< > 0: use this G [m] instead of deriving it from the events
 };
 
 struct Outline

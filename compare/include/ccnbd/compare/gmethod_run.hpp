@@ -38,7 +38,10 @@ struct Stage
 
 struct GMethodReport
 {
-  std::vector<EnergySample> samples; ///< with the fracture area filled in
+  double                    max_gap = 0;      ///< G of the outline rule, from all events [m]
+  int                       area_decreases = 0; ///< samples where the raw outline area fell
+  double                    max_area_drop = 0;  ///< largest fall, relative to the area then
+  std::vector<EnergySample> samples; ///< with the fracture area filled in (running maximum)
   GMethodResult             regression;
   std::vector<Stage>        stages;
   double                    kic_plane_strain = 0, kic_plane_stress = 0; ///< [Pa*m^0.5]

@@ -47,7 +47,7 @@ struct BarChart
   std::vector<std::string> categories; ///< x-axis labels (specimens)
   std::vector<BarGroup>    groups;
   std::vector<std::pair<double, std::string>> reference_lines; ///< horizontal lines with labels
-  int                      width = 860, height = 480;
+  int                      width = 1000, height = 480;
 };
 
 std::string to_svg(const Plot& p);
