@@ -12,25 +12,44 @@ ParameterSet material_parameters()
 {
   ParameterSet p("DEM bonded-particle material (defaults: Table 2 of Xu et al., calibrated to "
                  "Dazhou sandstone)");
-  const Range pos = Range::positive();
+  const Range  pos = Range::positive();
   p.declare_real("particle.radius_min", 0.35e-3, pos, "m", "smallest particle radius");
-  p.declare_real("particle.radius_max", 0.39e-3, pos, "m", "largest particle radius (uniform in "
+  p.declare_real("particle.radius_max",
+                 0.39e-3,
+                 pos,
+                 "m",
+                 "largest particle radius (uniform in "
                  "[radius_min, radius_max])");
   p.declare_real("particle.density", 3131.0, pos, "kg/m^3", "particle density");
-  p.declare_real("particle.youngs_modulus", 2.5e9, pos, "Pa",
+  p.declare_real("particle.youngs_modulus",
+                 2.5e9,
+                 pos,
+                 "Pa",
                  "contact Young's modulus (gives the contact normal stiffness)");
   p.declare_real("particle.stiffness_ratio", 2.5, pos, "-", "contact normal/shear stiffness kn/ks");
-  p.declare_real("particle.friction", 0.5, Range::closed(0.0, 10.0), "-",
+  p.declare_real("particle.friction",
+                 0.5,
+                 Range::closed(0.0, 10.0),
+                 "-",
                  "Coulomb friction coefficient of contacts and broken bonds");
   p.declare_real("bond.youngs_modulus", 2.5e9, pos, "Pa", "bond Young's modulus");
   p.declare_real("bond.stiffness_ratio", 2.5, pos, "-", "bond normal/shear stiffness kn/ks");
   p.declare_real("bond.tensile_strength", 20.5e6, pos, "Pa", "mean bond tensile strength");
-  p.declare_real("bond.tensile_strength_sd", 0.0, Range::closed(0.0, 1e12), "Pa",
+  p.declare_real("bond.tensile_strength_sd",
+                 0.0,
+                 Range::closed(0.0, 1e12),
+                 "Pa",
                  "standard deviation of the bond tensile strength (Table 2: +-0)");
   p.declare_real("bond.shear_strength", 20.5e6, pos, "Pa", "mean bond shear strength");
-  p.declare_real("bond.shear_strength_sd", 0.0, Range::closed(0.0, 1e12), "Pa",
+  p.declare_real("bond.shear_strength_sd",
+                 0.0,
+                 Range::closed(0.0, 1e12),
+                 "Pa",
                  "standard deviation of the bond shear strength (Table 2: +-0)");
-  p.declare_real("bond.radius_multiplier", 1.0, Range{0.0, 2.0, false, true}, "-",
+  p.declare_real("bond.radius_multiplier",
+                 1.0,
+                 Range{0.0, 2.0, false, true},
+                 "-",
                  "bond radius as a multiple of the smaller particle radius");
   return p;
 }

@@ -12,8 +12,8 @@ using namespace ccnbd;
 TEST(DemMaterial, Table2FileEqualsTheDefaults)
 {
   ParameterSet used = dem::material_parameters();
-  const auto   m = dem::read_material(CCNBD_SOURCE_DIR "/data/materials/dazhou-sandstone-table2.toml",
-                                    &used);
+  const auto   m =
+      dem::read_material(CCNBD_SOURCE_DIR "/data/materials/dazhou-sandstone-table2.toml", &used);
   const auto d = dem::read_material("");
   EXPECT_DOUBLE_EQ(m.radius_min, 0.35e-3);
   EXPECT_DOUBLE_EQ(m.radius_max, 0.39e-3);
@@ -49,14 +49,15 @@ std::string error_of(const std::string& text)
 TEST(DemMaterial, BadInputIsRejectedWithFileLineKeyValueRange)
 {
   EXPECT_NE(error_of("[bond]\ntensile_strength = -5\n")
-              .find("ccnbd-test-material.toml:2: key 'bond.tensile_strength': value -5 is out of "
-                    "range (valid range (0, inf) Pa)"),
+                .find("ccnbd-test-material.toml:2: key 'bond.tensile_strength': value -5 is out of "
+                      "range (valid range (0, inf) Pa)"),
             std::string::npos);
   EXPECT_NE(error_of("[bond]\nstrenght = 1\n").find("unknown key 'bond.strenght'"),
             std::string::npos);
-  EXPECT_NE(error_of("[particle]\nradius_min = 0.5e-3\n")
-              .find("key 'particle.radius_min': value 0.0005 exceeds particle.radius_max = 0.00039"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("[particle]\nradius_min = 0.5e-3\n")
+          .find("key 'particle.radius_min': value 0.0005 exceeds particle.radius_max = 0.00039"),
+      std::string::npos);
   EXPECT_NE(error_of("[particle]\nfriction = 0.5.1\n").find("is not a finite number"),
             std::string::npos);
 }

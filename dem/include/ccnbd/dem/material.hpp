@@ -11,20 +11,20 @@ namespace ccnbd::dem
 struct Material
 {
   // Particles
-  double radius_min = 0;        ///< [m]
-  double radius_max = 0;        ///< [m]
-  double density    = 0;        ///< [kg/m^3]
-  double contact_modulus = 0;   ///< particle (contact) Young's modulus [Pa]
-  double contact_kn_ks   = 0;   ///< normal to shear stiffness ratio [-]
-  double friction        = 0;   ///< Coulomb friction coefficient [-]
+  double radius_min      = 0; ///< [m]
+  double radius_max      = 0; ///< [m]
+  double density         = 0; ///< [kg/m^3]
+  double contact_modulus = 0; ///< particle (contact) Young's modulus [Pa]
+  double contact_kn_ks   = 0; ///< normal to shear stiffness ratio [-]
+  double friction        = 0; ///< Coulomb friction coefficient [-]
   // Bonds
-  double bond_modulus          = 0; ///< [Pa]
-  double bond_kn_ks            = 0; ///< [-]
-  double bond_tensile_strength = 0; ///< mean [Pa]
+  double bond_modulus             = 0; ///< [Pa]
+  double bond_kn_ks               = 0; ///< [-]
+  double bond_tensile_strength    = 0; ///< mean [Pa]
   double bond_tensile_strength_sd = 0; ///< standard deviation [Pa]
-  double bond_shear_strength   = 0; ///< mean [Pa]
-  double bond_shear_strength_sd = 0; ///< standard deviation [Pa]
-  double bond_radius_multiplier = 0; ///< bond radius / min(r_i, r_j) [-]
+  double bond_shear_strength      = 0; ///< mean [Pa]
+  double bond_shear_strength_sd   = 0; ///< standard deviation [Pa]
+  double bond_radius_multiplier   = 0; ///< bond radius / min(r_i, r_j) [-]
 };
 
 /// The declared parameter set with Table 2 of the paper as defaults.

@@ -1,0 +1,228 @@
+// Interaction laws: one small class per law, each with the same few methods. A law computes the
+// force on particle j (the force on i is its opposite), the moments on i and j, the stored
+// strain energy and, for bonds, a breaking index (>= 1: the bond breaks). It updates only the
+// history it is given; applying forces and handling breaks are separate steps (simulation.cpp).
+// Equations and sign conventions: docs/dem-model.md.
+#pragma once
+
+#include "ccnbd/dem/vec3.hpp"
+
+#include <cmath>
+
+namespace ccnbd::dem
+{
+/// Relative kinematics of a pair (i, j) at the contact point, docs/dem-model.md Eq. (1)-(3).
+struct PairKinematics
+{
+  Vec3   n;        ///< unit normal from i to j
+  double d = 0;    ///< centre distance [m]
+  double overlap;  ///< r_i + r_j - d [m]
+  Vec3   ci, cj;   ///< contact point minus centre of i, of j [m]
+  Vec3   du_shear; ///< tangential relative displacement increment of j w.r.t. i [m]
+  Vec3   dtheta;   ///< relative rotation increment (omega_j - omega_i) dt [rad]
+
+  static PairKinematics of(const Vec3& xi,
+                           const Vec3& xj,
+                           double      ri,
+                           double      rj,
+                           const Vec3& vi,
+                           const Vec3& vj,
+                           const Vec3& wi,
+                           const Vec3& wj,
+                           double      dt)
+  {
+    PairKinematics k;
+    const Vec3     dx = xj - xi;
+    k.d               = norm(dx);
+    k.n               = (1.0 / k.d) * dx;
+    k.overlap         = ri + rj - k.d;
+    k.ci              = (ri - 0.5 * k.overlap) * k.n;
+    k.cj              = k.ci - dx;
+    const Vec3 vr     = (vj + cross(wj, k.cj)) - (vi + cross(wi, k.ci));
+    k.du_shear        = dt * (vr - dot(vr, k.n) * k.n);
+    k.dtheta          = dt * (wj - wi);
+    return k;
+  }
+};
+
+/// Result of one law evaluation for one pair.
+struct PairForce
+{
+  Vec3   f_j;          ///< force on j [N]; on i: -f_j
+  Vec3   m_i, m_j;     ///< moments on i and j [N m]
+  double energy   = 0; ///< stored strain energy [J]
+  double slip     = 0; ///< frictional work of this step [J]
+  double breaking = 0; ///< max(sigma/sigma_c, tau/tau_c) for bonds
+  int    mode     = 0; ///< 1 tensile, 2 shear (the larger ratio)
+};
+
+/// Keeps a history vector in the current tangent plane with its length (rigid rotation of the
+/// contact frame, docs/dem-model.md Eq. 6).
+inline Vec3 rotate_into_plane(const Vec3& v, const Vec3& n)
+{
+  const double len2 = norm2(v);
+  if (len2 == 0)
+    return v;
+  Vec3         t  = v - dot(v, n) * n;
+  const double tl = norm2(t);
+  return tl > 0 ? std::sqrt(len2 / tl) * t : Vec3{};
+}
+
+/// Linear contact with Coulomb friction (docs/dem-model.md Sect. 3, Eqs. 7-10).
+class LinearContactLaw
+{
+public:
+  LinearContactLaw() = default;
+  LinearContactLaw(double youngs_modulus, double kn_over_ks, double friction)
+      : E_(youngs_modulus), ratio_(kn_over_ks), mu_(friction)
+  {
+  }
+
+  /// Normal stiffness of a pair, kn = E pi rmin^2 / (r_i + r_j) [N/m] (Eq. 7).
+  double kn(double ri, double rj) const
+  {
+    const double rm = std::fmin(ri, rj);
+    return E_ * M_PI * rm * rm / (ri + rj);
+  }
+  double ks(double ri, double rj) const { return kn(ri, rj) / ratio_; }
+  double friction() const { return mu_; }
+
+  /// Updates the shear history `fs` and returns the pair force; zero when not touching.
+  PairForce compute(const PairKinematics& k, double ri, double rj, Vec3& fs) const
+  {
+    const double kn = this->kn(ri, rj);
+    return linear_spring(k, kn, kn / ratio_, mu_, fs);
+  }
+
+  /// The linear spring with Coulomb slider for given stiffnesses (Eqs. 8-10).
+  static PairForce linear_spring(const PairKinematics& k, double kn, double ks, double mu, Vec3& fs)
+  {
+    PairForce out;
+    if (k.overlap <= 0)
+    {
+      fs = Vec3{};
+      return out;
+    }
+    const double fn    = kn * k.overlap;
+    Vec3         trial = rotate_into_plane(fs, k.n) - ks * k.du_shear;
+    const double t2 = norm2(trial), lim = mu * fn;
+    if (t2 > lim * lim)
+    {
+      fs       = (lim / std::sqrt(t2)) * trial;
+      out.slip = 0.5 * (t2 - lim * lim) / ks; // Eq. 10
+    }
+    else
+      fs = trial;
+    out.f_j    = fn * k.n + fs;
+    out.m_j    = cross(k.cj, out.f_j);
+    out.m_i    = cross(k.ci, -out.f_j);
+    out.energy = 0.5 * (fn * fn / kn + norm2(fs) / ks); // Eq. 5-1 of the paper
+    return out;
+  }
+
+private:
+  double E_ = 0, ratio_ = 1, mu_ = 0;
+};
+
+/// Contact of a particle with a rigid platen: the same spring with the platen as a body of
+/// infinite radius, kn = f_p E pi r (Eq. 18; f_p softens or stiffens the platen contact).
+class PlatenContactLaw
+{
+public:
+  PlatenContactLaw() = default;
+  PlatenContactLaw(double youngs_modulus, double kn_over_ks, double friction, double factor)
+      : E_(youngs_modulus), ratio_(kn_over_ks), mu_(friction), factor_(factor)
+  {
+  }
+  double kn(double r) const { return factor_ * E_ * M_PI * r; }
+  double ks(double r) const { return kn(r) / ratio_; }
+
+  PairForce compute(const PairKinematics& k, double r, Vec3& fs) const
+  {
+    return LinearContactLaw::linear_spring(k, kn(r), ks(r), mu_, fs);
+  }
+
+private:
+  double E_ = 0, ratio_ = 1, mu_ = 0, factor_ = 1;
+};
+
+/// Bond geometry and strength, fixed when the bond is made.
+struct BondProperties
+{
+  double radius  = 0;            ///< R_b [m]
+  double length0 = 0;            ///< centre distance at bonding [m]
+  double kn = 0, ks = 0;         ///< stiffness per unit area [Pa/m]
+  double sigma_c = 0, tau_c = 0; ///< strengths [Pa]
+
+  double area() const { return M_PI * radius * radius; }
+  double inertia() const { return 0.25 * M_PI * radius * radius * radius * radius; }
+  double polar() const { return 0.5 * M_PI * radius * radius * radius * radius; }
+};
+
+/// Force state of a bond (the history the bond law updates).
+struct BondForces
+{
+  double fn = 0; ///< normal force, tension positive [N]
+  Vec3   fs;     ///< shear force on j [N]
+  double mt = 0; ///< twisting moment on j [N m]
+  Vec3   mb;     ///< bending moment on j [N m]
+};
+
+/// Parallel bond of Potyondy & Cundall (2004), docs/dem-model.md Sect. 4, Eqs. 11-17.
+class ParallelBondLaw
+{
+public:
+  /// kn_bar = E_b / L0 with L0 = r_i + r_j, ks_bar = kn_bar / ratio (Eq. 11).
+  static BondProperties make(double ri,
+                             double rj,
+                             double distance,
+                             double modulus,
+                             double kn_over_ks,
+                             double radius_multiplier,
+                             double sigma_c,
+                             double tau_c)
+  {
+    BondProperties p;
+    p.radius  = radius_multiplier * std::fmin(ri, rj);
+    p.length0 = distance;
+    p.kn      = modulus / (ri + rj);
+    p.ks      = p.kn / kn_over_ks;
+    p.sigma_c = sigma_c;
+    p.tau_c   = tau_c;
+    return p;
+  }
+
+  /// Stored strain energy (Eq. 17, the paper's Eq. 5-2 with the twisting term).
+  static double energy(const BondProperties& p, const BondForces& s)
+  {
+    const double A = p.area(), I = p.inertia(), J = p.polar();
+    return 0.5 * (s.fn * s.fn / (p.kn * A) + norm2(s.fs) / (p.ks * A) + s.mt * s.mt / (p.ks * J) +
+                  norm2(s.mb) / (p.kn * I));
+  }
+
+  /// Updates the force state `s` for the kinematics `k` and returns forces, energy and the
+  /// breaking index (Eqs. 12-16).
+  static PairForce compute(const PairKinematics& k, const BondProperties& p, BondForces& s)
+  {
+    const double A = p.area(), I = p.inertia(), J = p.polar();
+    s.fn             = p.kn * A * (k.d - p.length0);                         // Eq. 12 (total)
+    s.fs             = rotate_into_plane(s.fs, k.n) - p.ks * A * k.du_shear; // Eq. 13
+    const double dtw = dot(k.dtheta, k.n);
+    const Vec3   dtb = k.dtheta - dtw * k.n;
+    s.mt             = s.mt - p.ks * J * dtw;                         // Eq. 14
+    s.mb             = rotate_into_plane(s.mb, k.n) - p.kn * I * dtb; // Eq. 14
+    PairForce out;
+    out.f_j            = -s.fn * k.n + s.fs;
+    const Vec3 m       = s.mt * k.n + s.mb;
+    out.m_j            = cross(k.cj, out.f_j) + m;
+    out.m_i            = cross(k.ci, -out.f_j) - m;
+    out.energy         = energy(p, s);
+    const double sigma = s.fn / A + norm(s.mb) * p.radius / I; // Eq. 15
+    const double tau   = norm(s.fs) / A + std::fabs(s.mt) * p.radius / J;
+    const double bt = sigma / p.sigma_c, bs = tau / p.tau_c;
+    out.breaking = std::fmax(bt, bs);
+    out.mode     = bt >= bs ? 1 : 2;
+    return out;
+  }
+};
+} // namespace ccnbd::dem

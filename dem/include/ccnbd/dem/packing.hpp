@@ -1,0 +1,90 @@
+// Dense, reproducible packings inside specimen shapes by radius growth with relaxation, and the
+// bonds made at the relaxed distances (docs/dem-model.md Sect. 7).
+#pragma once
+
+#include "ccnbd/dem/state.hpp"
+#include "ccnbd/meshes/chevron_geometry.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace ccnbd::dem
+{
+/// A cylinder: radius R about the z axis with |z| <= L/2 (discs), or about the x axis with
+/// |x| <= L/2 (UCS cylinders loaded along x).
+struct Shape
+{
+  enum class Axis
+  {
+    z,
+    x
+  };
+  Axis   axis   = Axis::z;
+  double radius = 0, length = 0;
+
+  double volume() const;
+  Vec3   lo() const;
+  Vec3   hi() const;
+  /// The nearest position at which a sphere of radius r centred there lies inside.
+  Vec3 project(const Vec3& p, double r) const;
+};
+
+/// Deterministic random numbers (splitmix64): the same sequence on every platform.
+class Random
+{
+public:
+  explicit Random(std::uint64_t seed) : s_(seed) {}
+  std::uint64_t next();
+  double        uniform(); ///< [0, 1)
+
+private:
+  std::uint64_t s_;
+};
+
+struct PackingOptions
+{
+  double        radius_min = 0, radius_max = 0, density = 0;
+  double        solid_fraction = 0.6;  ///< target, whole shape volume
+  double        tolerance      = 1e-3; ///< accepted max overlap / r_min
+  long          max_iterations = 20000;
+  std::uint64_t seed           = 1;
+  int           threads        = 1;
+};
+
+struct PackingStats
+{
+  double solid_fraction = 0; ///< particle volume / shape volume
+  double max_overlap    = 0; ///< largest overlap / r_min after relaxation
+  long   iterations     = 0;
+  long   particles      = 0;
+};
+
+/// Places radii uniform in [r_min, r_max] at random and grows them to the target solid fraction,
+/// removing overlaps after each growth step (Jacobi projection, docs/dem-model.md Eq. 22).
+ParticleStore pack(const Shape& shape, const PackingOptions& opt, PackingStats* stats = nullptr);
+
+/// True when the point lies in the saw kerf of the chevron notch: |y| < w/2 and inside a saw
+/// circle x^2 + (z -+ zc)^2 < Rs^2 (docs/geometry.md).
+bool in_kerf(const meshes::ChevronGeometry& g, double kerf_width, const Vec3& p);
+
+/// True when the segment a-b crosses the plane y = 0 inside the sawn notch.
+bool crosses_notch(const meshes::ChevronGeometry& g, const Vec3& a, const Vec3& b);
+
+struct BondOptions
+{
+  double                         gap = 0.05; ///< bond pairs with surface gap <= gap * min(r_i, r_j)
+  double                         modulus = 0, kn_over_ks = 1, radius_multiplier = 1;
+  double                         sigma_c = 0, sigma_sd = 0, tau_c = 0, tau_sd = 0;
+  std::uint64_t                  seed    = 1;
+  int                            threads = 1;
+  const meshes::ChevronGeometry* notch   = nullptr; ///< no bond crosses this notch
+};
+
+/// Bonds between neighbours at their current (relaxed) distance: no bond starts prestressed.
+/// Strengths are normal with the given standard deviation, truncated at 5 % of the mean.
+BondStore make_bonds(const ParticleStore& p, const BondOptions& opt);
+
+/// Keeps the particles with keep[i] != 0 (global ids are kept, local indices renumbered).
+ParticleStore select(const ParticleStore& p, const std::vector<std::uint8_t>& keep);
+} // namespace ccnbd::dem

@@ -1,0 +1,445 @@
+#include "ccnbd/dem/run.hpp"
+
+#include "ccnbd/core/error.hpp"
+#include "ccnbd/core/log.hpp"
+#include "ccnbd/core/output.hpp"
+#include "ccnbd/dem/checkpoint_io.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace ccnbd::dem
+{
+namespace fs = std::filesystem;
+
+namespace
+{
+std::uint64_t fnv1a(const std::string& s)
+{
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : s)
+    h = (h ^ c) * 1099511628211ULL;
+  return h;
+}
+
+std::string checkpoint_name(long step)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "step_%010ld.bin", step);
+  return buf;
+}
+
+void write_checkpoint(const std::string&         path,
+                      std::uint64_t              hash,
+                      const Simulation&          sim,
+                      const std::vector<Sample>& samples)
+{
+  write_file_atomic(path,
+                    [&](std::ostream& os)
+                    {
+                      io::put_header(os, "ccnbd-dem-run", 1);
+                      io::put_pod(os, hash);
+                      sim.save(os);
+                      io::put_vec(os, samples);
+                    });
+}
+
+void read_checkpoint(const std::string&   path,
+                     std::uint64_t        hash,
+                     Simulation&          sim,
+                     std::vector<Sample>& samples)
+{
+  std::ifstream is(path, std::ios::binary);
+  if (!is)
+    throw InputError("--resume: cannot open checkpoint '" + path + "'");
+  try
+  {
+    io::get_header(is, "ccnbd-dem-run", 1);
+    std::uint64_t h = 0;
+    io::get_pod(is, h);
+    if (h != hash)
+      throw InputError("--resume: checkpoint '" + path +
+                       "' was written for a different scene (parameters differ)");
+    sim.load(is);
+    io::get_vec(is, samples);
+  }
+  catch (const InputError&)
+  {
+    throw;
+  }
+  catch (const std::exception& e)
+  {
+    throw InputError("--resume: '" + path + "': " + e.what());
+  }
+}
+
+std::string g(double v)
+{
+  std::ostringstream os;
+  os << std::setprecision(12) << v;
+  return os.str();
+}
+} // namespace
+
+std::string particles_vtu(const Simulation& sim)
+{
+  const ParticleStore& p   = sim.particles();
+  const auto           dmg = sim.damage();
+  const std::size_t    n   = p.size();
+  std::ostringstream   os;
+  os << std::setprecision(9);
+  os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\">\n"
+        "<UnstructuredGrid><Piece NumberOfPoints=\""
+     << n << "\" NumberOfCells=\"" << n << "\">\n<Points><DataArray type=\"Float64\" "
+     << "NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (const auto& x : p.pos)
+    os << x.x << ' ' << x.y << ' ' << x.z << '\n';
+  os << "</DataArray></Points>\n<Cells><DataArray type=\"Int64\" Name=\"connectivity\" "
+        "format=\"ascii\">\n";
+  for (std::size_t i = 0; i < n; ++i)
+    os << i << '\n';
+  os << "</DataArray><DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < n; ++i)
+    os << i + 1 << '\n';
+  os << "</DataArray><DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < n; ++i)
+    os << "1\n";
+  os << "</DataArray></Cells>\n<PointData Scalars=\"radius_m\">\n";
+  auto scalar = [&](const char* name, auto get)
+  {
+    os << "<DataArray type=\"Float64\" Name=\"" << name << "\" format=\"ascii\">\n";
+    for (std::size_t i = 0; i < n; ++i)
+      os << get(i) << '\n';
+    os << "</DataArray>\n";
+  };
+  auto vector = [&](const char* name, auto get)
+  {
+    os << "<DataArray type=\"Float64\" Name=\"" << name
+       << "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const Vec3 v = get(i);
+      os << v.x << ' ' << v.y << ' ' << v.z << '\n';
+    }
+    os << "</DataArray>\n";
+  };
+  scalar("radius_m", [&](std::size_t i) { return p.radius[i]; });
+  scalar("id", [&](std::size_t i) { return static_cast<double>(p.id[i]); });
+  scalar("damage", [&](std::size_t i) { return dmg[i]; });
+  vector("velocity_m_per_s", [&](std::size_t i) { return p.vel[i]; });
+  vector("displacement_m", [&](std::size_t i) { return p.pos[i] - p.pos0[i]; });
+  os << "</PointData>\n</Piece></UnstructuredGrid>\n</VTKFile>\n";
+  return os.str();
+}
+
+std::string cracks_vtu(const std::vector<AeEvent>& ev)
+{
+  const std::size_t  n = ev.size();
+  std::ostringstream os;
+  os << std::setprecision(9);
+  os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\">\n"
+        "<UnstructuredGrid><Piece NumberOfPoints=\""
+     << n << "\" NumberOfCells=\"" << n << "\">\n<Points><DataArray type=\"Float64\" "
+     << "NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (const auto& e : ev)
+    os << e.position.x << ' ' << e.position.y << ' ' << e.position.z << '\n';
+  os << "</DataArray></Points>\n<Cells><DataArray type=\"Int64\" Name=\"connectivity\" "
+        "format=\"ascii\">\n";
+  for (std::size_t i = 0; i < n; ++i)
+    os << i << '\n';
+  os << "</DataArray><DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < n; ++i)
+    os << i + 1 << '\n';
+  os << "</DataArray><DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < n; ++i)
+    os << "1\n";
+  os << "</DataArray></Cells>\n<PointData Scalars=\"mode\">\n";
+  os << "<DataArray type=\"Int32\" Name=\"mode\" format=\"ascii\">\n";
+  for (const auto& e : ev)
+    os << e.mode << '\n';
+  os << "</DataArray>\n<DataArray type=\"Int64\" Name=\"step\" format=\"ascii\">\n";
+  for (const auto& e : ev)
+    os << e.step << '\n';
+  os << "</DataArray>\n<DataArray type=\"Float64\" Name=\"energy_J\" format=\"ascii\">\n";
+  for (const auto& e : ev)
+    os << e.energy << '\n';
+  os << "</DataArray>\n</PointData>\n</Piece></UnstructuredGrid>\n</VTKFile>\n";
+  return os.str();
+}
+
+RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
+{
+  if (opt.out_dir.empty())
+    throw InputError("dem run: --out DIR is required");
+  const auto          t_start = std::chrono::steady_clock::now();
+  const Scene         scene   = read_scene(scene_path);
+  const ParameterSet& p       = scene.params;
+  const std::uint64_t hash    = fnv1a(p.to_string());
+  log::info("dem: packing " + scene.shape + " specimen (seed " +
+            std::to_string(p.integer("scene.seed")) + ")");
+  const Specimen3D sp      = build_specimen(scene, opt.threads);
+  const auto       t_built = std::chrono::steady_clock::now();
+  log::info("dem: " + std::to_string(sp.particles.size()) + " particles, " +
+            std::to_string(sp.bonds.size()) + " bonds, solid fraction " + g(sp.solid_fraction) +
+            ", coordination " + g(sp.coordination) + ", dt " + g(sp.options.dt) + " s");
+  Simulation          sim(sp.particles, sp.bonds, sp.contact, sp.options, sp.platens);
+  std::vector<Sample> samples;
+  const fs::path      out(opt.out_dir);
+  const fs::path      ckdir = out / "checkpoints";
+  if (!opt.resume.empty())
+  {
+    read_checkpoint(opt.resume, hash, sim, samples);
+    log::info("dem: resumed at step " + std::to_string(sim.steps()));
+  }
+  else
+    write_checkpoint((ckdir / checkpoint_name(0)).string(), hash, sim, samples);
+
+  const long   max_steps    = opt.max_steps >= 0 ? opt.max_steps : p.integer("run.max_steps");
+  const long   sample_every = p.integer("run.sample_interval");
+  const long   ck_every     = p.integer("run.checkpoint_interval");
+  const double stop_frac    = p.real("run.stop_force_fraction");
+  double       peak         = 0;
+  for (const auto& s : samples)
+    peak = std::max(peak, s.force);
+  std::string   stop_reason = "max_steps";
+  const long    first_step  = sim.steps();
+  log::Progress progress("dem", max_steps);
+  auto          record = [&]
+  {
+    Sample s;
+    s.step         = sim.steps();
+    s.time         = sim.time();
+    s.displacement = sim.platen_displacement();
+    s.force        = sim.platen_force();
+    s.force_left   = sim.platen_force_left();
+    s.force_right  = sim.platen_force_right();
+    s.books        = sim.books();
+    s.broken       = sim.broken_bonds();
+    samples.push_back(s);
+    peak = std::max(peak, s.force);
+  };
+  const auto t_loop = std::chrono::steady_clock::now();
+  while (sim.steps() < max_steps)
+  {
+    sim.step();
+    if (sim.steps() % sample_every == 0)
+    {
+      record();
+      if (peak > 0 && sim.broken_bonds() > 0 && samples.back().force < stop_frac * peak)
+      {
+        stop_reason = "post-peak force below run.stop_force_fraction of the peak";
+        break;
+      }
+    }
+    if (sim.steps() % ck_every == 0)
+      write_checkpoint((ckdir / checkpoint_name(sim.steps())).string(), hash, sim, samples);
+    progress.update(sim.steps());
+  }
+  progress.finish();
+  if (samples.empty() || samples.back().step != sim.steps())
+    record();
+  const double loop_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_loop).count();
+  write_checkpoint((ckdir / checkpoint_name(sim.steps())).string(), hash, sim, samples);
+
+  // Results.
+  write_file_atomic((out / "used_parameters.toml").string(), p.to_string());
+  write_file_atomic((out / "force_displacement.csv").string(),
+                    [&](std::ostream& os)
+                    {
+                      os << std::setprecision(12)
+                         << "step,time_s,displacement_m,force_N,force_left_N,force_right_N\n";
+                      for (const auto& s : samples)
+                        os << s.step << ',' << s.time << ',' << s.displacement << ',' << s.force
+                           << ',' << s.force_left << ',' << s.force_right << '\n';
+                    });
+  write_file_atomic(
+      (out / "energy.csv").string(),
+      [&](std::ostream& os)
+      {
+        os << std::setprecision(12)
+           << "step,displacement_m,force_N,E_w_J,E_c_J,E_b_J,E_k_J,E_f_J,E_d_J,E_broken_J,E_s_J,"
+              "imbalance_J,broken_bonds\n";
+        for (const auto& s : samples)
+        {
+          const auto& b = s.books;
+          os << s.step << ',' << s.displacement << ',' << s.force << ',' << b.work << ','
+             << b.contact << ',' << b.bond << ',' << b.kinetic << ',' << b.friction << ','
+             << b.damping << ',' << b.broken << ',' << b.fracture() << ',' << b.imbalance() << ','
+             << s.broken << '\n';
+        }
+      });
+  const auto& events = sim.events();
+  write_file_atomic(
+      (out / "ae_events.csv").string(),
+      [&](std::ostream& os)
+      {
+        os << std::setprecision(12)
+           << "step,time_s,displacement_m,force_N,x_m,y_m,z_m,mode,energy_J,id_i,id_j\n";
+        for (const auto& e : events)
+          os << e.step << ',' << e.time << ',' << e.displacement << ',' << e.force << ','
+             << e.position.x << ',' << e.position.y << ',' << e.position.z << ','
+             << (e.mode == 1 ? "tensile" : "shear") << ',' << e.energy << ',' << e.id_i << ','
+             << e.id_j << '\n';
+      });
+
+  // Peak, energy closure, AE near the crack plane at the peak.
+  std::size_t ipk = 0;
+  for (std::size_t k = 0; k < samples.size(); ++k)
+    if (samples[k].force > samples[ipk].force)
+      ipk = k;
+  const Sample& pk      = samples[ipk];
+  const double  band    = 3 * scene.material.radius_max;
+  long          at_peak = 0, in_band = 0;
+  for (const auto& e : events)
+    if (e.step <= pk.step)
+    {
+      ++at_peak;
+      in_band += std::fabs(e.position.y) <= band;
+    }
+  const EnergyBooks& fb    = samples.back().books;
+  double             worst = 0;
+  for (const auto& s : samples)
+    if (s.books.work > 0.01 * fb.work)
+      worst = std::max(worst, std::fabs(s.books.imbalance()) / s.books.work);
+
+  // Snapshots by deterministic replay from the checkpoints (targets known only after the run).
+  nlohmann::json snaps = nlohmann::json::array();
+  if (p.text("run.snapshots") == "yes" && pk.force > 0)
+  {
+    std::vector<std::pair<std::string, long>> targets;
+    const double                              fr[] = {0.60, 0.75, 0.90, 0.95};
+    const char*                               nm[] = {"pre060", "pre075", "pre090", "pre095"};
+    for (int f = 0; f < 4; ++f)
+      for (std::size_t k = 0; k <= ipk; ++k)
+        if (samples[k].force >= fr[f] * pk.force)
+        {
+          targets.push_back({nm[f], samples[k].step});
+          break;
+        }
+    targets.push_back({"peak100", pk.step});
+    for (std::size_t k = ipk; k < samples.size(); ++k)
+      if (samples[k].force <= 0.95 * pk.force)
+      {
+        targets.push_back({"post095", samples[k].step});
+        break;
+      }
+    std::vector<long> cks;
+    if (fs::exists(ckdir))
+      for (const auto& e : fs::directory_iterator(ckdir))
+      {
+        long       s    = -1;
+        const auto name = e.path().filename().string();
+        if (std::sscanf(name.c_str(), "step_%ld.bin", &s) == 1 && name.size() == 19)
+          cks.push_back(s);
+      }
+    std::sort(cks.begin(), cks.end());
+    Simulation          replay(sp.particles, sp.bonds, sp.contact, sp.options, sp.platens);
+    std::vector<Sample> dummy;
+    bool                loaded = false;
+    std::ostringstream  pvd, pvdc;
+    for (const auto& [label, step] : targets)
+    {
+      long best = -1;
+      for (long c : cks)
+        if (c <= step)
+          best = c;
+      if (best < 0)
+        continue;
+      if (!loaded || (best > replay.steps()))
+      {
+        read_checkpoint((ckdir / checkpoint_name(best)).string(), hash, replay, dummy);
+        loaded = true;
+      }
+      if (replay.steps() > step)
+        continue;
+      while (replay.steps() < step)
+        replay.step();
+      const std::string f1 = "snapshots/particles_" + label + ".vtu";
+      const std::string f2 = "snapshots/cracks_" + label + ".vtu";
+      write_file_atomic((out / f1).string(), particles_vtu(replay));
+      write_file_atomic((out / f2).string(), cracks_vtu(replay.events()));
+      pvd << "<DataSet timestep=\"" << step << "\" file=\"" << f1 << "\"/>\n";
+      pvdc << "<DataSet timestep=\"" << step << "\" file=\"" << f2 << "\"/>\n";
+      const double ref = std::find_if(samples.begin(),
+                                      samples.end(),
+                                      [&](const Sample& s) { return s.step == step; })
+                             ->force;
+      if (replay.platen_force() != ref)
+        log::warning("dem: replayed force at step " + std::to_string(step) +
+                     " differs from the run (" + g(replay.platen_force()) + " vs " + g(ref) + ")");
+      snaps.push_back({{"label", label}, {"step", step}, {"force_N", replay.platen_force()}});
+    }
+    auto pvd_file = [](const std::string& body)
+    {
+      return "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n"
+             "<Collection>\n" +
+             body + "</Collection>\n</VTKFile>\n";
+    };
+    write_file_atomic((out / "particles.pvd").string(), pvd_file(pvd.str()));
+    write_file_atomic((out / "cracks.pvd").string(), pvd_file(pvdc.str()));
+  }
+
+  const long     run_steps = sim.steps() - first_step;
+  nlohmann::json j;
+  j["scene"]                  = scene_path;
+  j["shape"]                  = scene.shape;
+  j["specimen"]               = scene.specimen_name;
+  j["seed"]                   = p.integer("scene.seed");
+  j["threads"]                = opt.threads;
+  j["peak_force_N"]           = pk.force;
+  j["displacement_at_peak_m"] = pk.displacement;
+  j["step_at_peak"]           = pk.step;
+  j["particles"]              = sim.particles().size();
+  j["bonds"]                  = sim.bonds().size();
+  j["broken_bonds"]           = sim.broken_bonds();
+  j["steps"]                  = sim.steps();
+  j["time_step_s"]            = sim.dt();
+  j["critical_time_step_s"]   = sp.dt_critical;
+  j["safety_factor"]          = sp.options.safety_factor;
+  j["stop_reason"]            = stop_reason;
+  j["packing"]                = {{"solid_fraction_packed", sp.packing.solid_fraction},
+                                 {"solid_fraction", sp.solid_fraction},
+                                 {"porosity", sp.porosity},
+                                 {"coordination_number", sp.coordination},
+                                 {"max_overlap_over_rmin", sp.packing.max_overlap},
+                                 {"relaxation_iterations", sp.packing.iterations},
+                                 {"removed_in_kerf", sp.removed_kerf},
+                                 {"removed_for_flats", sp.removed_flats},
+                                 {"removed_loose", sp.removed_loose}};
+  j["energy"]                 = {
+                      {"E_w_J", fb.work},
+                      {"E_c_J", fb.contact},
+                      {"E_b_J", fb.bond},
+                      {"E_k_J", fb.kinetic},
+                      {"E_f_J", fb.friction},
+                      {"E_d_J", fb.damping},
+                      {"E_broken_J", fb.broken},
+                      {"E_s_J", fb.fracture()},
+                      {"imbalance_over_E_w_final", fb.work > 0 ? std::fabs(fb.imbalance()) / fb.work : 0.0},
+                      {"imbalance_over_E_w_worst", worst}};
+  j["ae"]        = {{"events", events.size()},
+                    {"events_up_to_peak", at_peak},
+                    {"band_half_width_m", band},
+                    {"fraction_in_band_at_peak", at_peak ? static_cast<double>(in_band) / at_peak : 0.0}};
+  j["snapshots"] = snaps;
+  j["wall_seconds"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  j["build_seconds"] = std::chrono::duration<double>(t_built - t_start).count();
+  j["loop_seconds"]  = loop_s;
+  j["particle_steps_per_second"] =
+      loop_s > 0 ? static_cast<double>(run_steps) * sim.particles().size() / loop_s : 0.0;
+  write_json_summary((out / "summary.json").string(), j, opt.command_line);
+  RunResult r;
+  r.samples = std::move(samples);
+  r.events  = events;
+  r.summary = j;
+  return r;
+}
+} // namespace ccnbd::dem

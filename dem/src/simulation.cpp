@@ -1,0 +1,547 @@
+#include "ccnbd/dem/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace ccnbd::dem
+{
+namespace
+{
+double sgn(double v)
+{
+  return (v > 0) - (v < 0);
+}
+
+std::string fmt(double v)
+{
+  std::ostringstream os;
+  os.precision(4);
+  os << v;
+  return os.str();
+}
+} // namespace
+
+Simulation::Simulation(ParticleStore     particles,
+                       BondStore         bonds,
+                       LinearContactLaw  contact,
+                       SimulationOptions options,
+                       Platens           platens)
+    : p_(std::move(particles)), b_(std::move(bonds)), contact_(contact), opt_(options),
+      platens_(platens)
+{
+  if (!(opt_.dt > 0) || !std::isfinite(opt_.dt))
+    throw SimulationError("dem: the time step must be positive and finite, got " + fmt(opt_.dt));
+  if (p_.size() == 0)
+    throw SimulationError("dem: no particles");
+  // Escape box: the initial bounding box enlarged by half its largest size on every side.
+  box_lo_ = box_hi_ = p_.pos[0];
+  for (const auto& x : p_.pos)
+  {
+    box_lo_ = {std::fmin(box_lo_.x, x.x), std::fmin(box_lo_.y, x.y), std::fmin(box_lo_.z, x.z)};
+    box_hi_ = {std::fmax(box_hi_.x, x.x), std::fmax(box_hi_.y, x.y), std::fmax(box_hi_.z, x.z)};
+  }
+  const double ext =
+      std::fmax(box_hi_.x - box_lo_.x, std::fmax(box_hi_.y - box_lo_.y, box_hi_.z - box_lo_.z)) +
+      4 * *std::max_element(p_.radius.begin(), p_.radius.end());
+  box_lo_ -= Vec3{0.5 * ext, 0.5 * ext, 0.5 * ext};
+  box_hi_ += Vec3{0.5 * ext, 0.5 * ext, 0.5 * ext};
+  x_left_prev_        = platens_.x_left;
+  x_right_prev_       = platens_.x_right;
+  const std::size_t n = p_.size();
+  pf_.assign(n, {});
+  pm_.assign(n, {});
+  wall_fs_left_.assign(n, {});
+  wall_fs_right_.assign(n, {});
+  pe_.assign(n, 0);
+  pslip_.assign(n, 0);
+  pfl_.assign(n, 0);
+  pfr_.assign(n, 0);
+  ek_.assign(n, 0);
+  ed_.assign(n, 0);
+  ew_.assign(n, 0);
+  build_bond_adjacency();
+  rebuild_contacts();
+  // Energy present at the start (initial velocities, prestressed bonds: none after packing).
+  double e0 = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    e0 += 0.5 * (p_.mass[i] * norm2(p_.vel[i]) + p_.inertia[i] * norm2(p_.omega[i]));
+  for (std::size_t k = 0; k < b_.size(); ++k)
+    if (b_.intact[k])
+      e0 += ParallelBondLaw::energy(
+          {b_.radius[k], b_.length0[k], b_.kn[k], b_.ks[k], b_.sigma_c[k], b_.tau_c[k]},
+          {b_.fn[k], b_.fs[k], b_.mt[k], b_.mb[k]});
+  books_.initial = e0;
+  for (std::size_t k = 0; k < b_.size(); ++k)
+    n_broken_ += !b_.intact[k];
+}
+
+// docs/dem-model.md Eq. 21: dt_crit = min_i min(sqrt(m_i / K_t,i), sqrt(I_i / K_r,i)), with
+// the stiffness sums of every bond of i plus contacts up to 8 neighbours and a platen.
+double Simulation::critical_time_step(const ParticleStore&    p,
+                                      const BondStore&        b,
+                                      const LinearContactLaw& contact,
+                                      const PlatenContactLaw* platen)
+{
+  const std::size_t   n = p.size();
+  std::vector<double> kt(n, 0), kr(n, 0);
+  std::vector<int>    nb(n, 0);
+  for (std::size_t k = 0; k < b.size(); ++k)
+  {
+    const BondProperties q{b.radius[k], b.length0[k], b.kn[k], b.ks[k], 0, 0};
+    for (int side = 0; side < 2; ++side)
+    {
+      const std::size_t i = side ? b.j[k] : b.i[k];
+      const double      r = p.radius[i];
+      kt[i] += (q.kn + q.ks) * q.area();
+      kr[i] += q.ks * q.area() * r * r + q.kn * q.inertia() + q.ks * q.polar();
+      ++nb[i];
+    }
+  }
+  double dt = 1e300;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double r = p.radius[i], kn = contact.kn(r, r), ks = contact.ks(r, r);
+    const int    extra = std::max(0, 8 - nb[i]);
+    double       Kt = kt[i] + extra * (kn + ks), Kr = kr[i] + extra * ks * r * r;
+    if (platen)
+    {
+      Kt += platen->kn(r) + platen->ks(r);
+      Kr += platen->ks(r) * r * r;
+    }
+    dt = std::fmin(dt, std::sqrt(std::fmin(p.mass[i] / Kt, p.inertia[i] / Kr)));
+  }
+  return dt;
+}
+
+void Simulation::build_bond_adjacency()
+{
+  const std::size_t n = p_.size();
+  badj_start_.assign(n + 1, 0);
+  for (std::size_t k = 0; k < b_.size(); ++k)
+  {
+    ++badj_start_[b_.i[k] + 1];
+    ++badj_start_[b_.j[k] + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    badj_start_[i + 1] += badj_start_[i];
+  badj_.resize(badj_start_[n]);
+  std::vector<std::int64_t> fill(badj_start_.begin(), badj_start_.end() - 1);
+  for (std::size_t k = 0; k < b_.size(); ++k)
+  {
+    badj_[fill[b_.i[k]]++] = 2 * static_cast<std::int64_t>(k);
+    badj_[fill[b_.j[k]]++] = 2 * static_cast<std::int64_t>(k) + 1;
+  }
+  const std::size_t nbond = b_.size();
+  bf_.assign(nbond, {});
+  bmi_.assign(nbond, {});
+  bmj_.assign(nbond, {});
+  be_.assign(nbond, 0);
+  bbreak_.assign(nbond, 0);
+  bmode_.assign(nbond, 0);
+}
+
+void Simulation::rebuild_contacts()
+{
+  const NeighborList list = opt_.cell_list
+                                ? neighbors_cell_list(p_.pos, p_.radius, opt_.skin, opt_.threads)
+                                : neighbors_brute_force(p_.pos, p_.radius, opt_.skin);
+  ContactStore       next;
+  half_pairs(list, next.i, next.j);
+  const std::size_t m = next.i.size();
+  next.resize(m);
+  // Carry the shear history of pairs that stay in the list (both lists are sorted).
+  std::size_t o = 0;
+  for (std::size_t k = 0; k < m; ++k)
+  {
+    while (o < c_.size() && (c_.i[o] < next.i[k] || (c_.i[o] == next.i[k] && c_.j[o] < next.j[k])))
+      ++o;
+    if (o < c_.size() && c_.i[o] == next.i[k] && c_.j[o] == next.j[k])
+    {
+      next.fs[k]       = c_.fs[o];
+      next.touching[k] = c_.touching[o];
+    }
+    next.bond[k] = -1;
+    for (std::int64_t e = badj_start_[next.i[k]]; e < badj_start_[next.i[k] + 1]; ++e)
+    {
+      const std::int64_t b = badj_[e] >> 1;
+      if (b_.i[b] == next.i[k] && b_.j[b] == next.j[k])
+        next.bond[k] = static_cast<std::int32_t>(b);
+    }
+  }
+  c_ = std::move(next);
+  build_contact_adjacency();
+  pos_at_build_ = p_.pos;
+}
+
+void Simulation::build_contact_adjacency()
+{
+  const std::size_t m = c_.size();
+  const std::size_t n = p_.size();
+  cadj_start_.assign(n + 1, 0);
+  for (std::size_t k = 0; k < m; ++k)
+  {
+    ++cadj_start_[c_.i[k] + 1];
+    ++cadj_start_[c_.j[k] + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    cadj_start_[i + 1] += cadj_start_[i];
+  cadj_.resize(cadj_start_[n]);
+  std::vector<std::int64_t> fill(cadj_start_.begin(), cadj_start_.end() - 1);
+  for (std::size_t k = 0; k < m; ++k)
+  {
+    cadj_[fill[c_.i[k]]++] = 2 * static_cast<std::int64_t>(k);
+    cadj_[fill[c_.j[k]]++] = 2 * static_cast<std::int64_t>(k) + 1;
+  }
+  cf_.assign(m, {});
+  cmi_.assign(m, {});
+  cmj_.assign(m, {});
+  ce_.assign(m, 0);
+  cslip_.assign(m, 0);
+}
+
+void Simulation::compute_bonds()
+{
+  const long   nb = static_cast<long>(b_.size());
+  const double dt = opt_.dt;
+#pragma omp parallel for schedule(static) num_threads(opt_.threads)
+  for (long k = 0; k < nb; ++k)
+  {
+    if (!b_.intact[k])
+      continue;
+    const std::int32_t   i = b_.i[k], j = b_.j[k];
+    const auto           kin = PairKinematics::of(p_.pos[i],
+                                        p_.pos[j],
+                                        p_.radius[i],
+                                        p_.radius[j],
+                                        p_.vel[i],
+                                        p_.vel[j],
+                                        p_.omega[i],
+                                        p_.omega[j],
+                                        dt);
+    const BondProperties q{
+        b_.radius[k], b_.length0[k], b_.kn[k], b_.ks[k], b_.sigma_c[k], b_.tau_c[k]};
+    BondForces      s{b_.fn[k], b_.fs[k], b_.mt[k], b_.mb[k]};
+    const PairForce f = ParallelBondLaw::compute(kin, q, s);
+    b_.fn[k]          = s.fn;
+    b_.fs[k]          = s.fs;
+    b_.mt[k]          = s.mt;
+    b_.mb[k]          = s.mb;
+    bf_[k]            = f.f_j;
+    bmi_[k]           = f.m_i;
+    bmj_[k]           = f.m_j;
+    be_[k]            = f.energy;
+    bbreak_[k]        = f.breaking;
+    bmode_[k]         = f.mode;
+  }
+}
+
+// Breaks are handled serially in bond order, so the event catalogue is the same for any
+// number of threads. The released energy is the bond's strain energy minus the normal strain
+// energy that the new frictional contact of the pair starts with (docs/dem-model.md Sect. 5).
+void Simulation::handle_breaks()
+{
+  for (std::size_t k = 0; k < b_.size(); ++k)
+  {
+    if (!b_.intact[k] || bbreak_[k] < 1.0)
+      continue;
+    const std::int32_t i = b_.i[k], j = b_.j[k];
+    const Vec3         dx = p_.pos[j] - p_.pos[i];
+    const double       d  = norm(dx);
+    const double       ov = p_.radius[i] + p_.radius[j] - d;
+    const double created  = ov > 0 ? 0.5 * contact_.kn(p_.radius[i], p_.radius[j]) * ov * ov : 0.0;
+    AeEvent      ev;
+    ev.step         = step_;
+    ev.time         = time_;
+    ev.displacement = travel_;
+    ev.force        = platen_force();
+    ev.position     = p_.pos[i] + ((p_.radius[i] - 0.5 * ov) / d) * dx;
+    ev.mode         = bmode_[k];
+    ev.energy       = be_[k];
+    ev.id_i         = p_.id[i];
+    ev.id_j         = p_.id[j];
+    events_.push_back(ev);
+    // The central-difference books pay each interaction's work with its force at the middle of
+    // the step; the last half step of this bond's force is never applied, so its strain energy
+    // is booked less that half-step work (docs/dem-model.md Eq. 26).
+    const double dt = opt_.dt;
+    const double w  = dt * (dot(bf_[k], p_.vel[j] - p_.vel[i]) + dot(bmj_[k], p_.omega[j]) +
+                           dot(bmi_[k], p_.omega[i]));
+    books_.broken += be_[k] + 0.5 * w - created;
+    b_.intact[k] = 0;
+    b_.fn[k]     = 0;
+    b_.fs[k]     = {};
+    b_.mt[k]     = 0;
+    b_.mb[k]     = {};
+    bf_[k] = bmi_[k] = bmj_[k] = {};
+    be_[k]                     = 0;
+    ++n_broken_;
+  }
+}
+
+void Simulation::compute_contacts()
+{
+  const long   m  = static_cast<long>(c_.size());
+  const double dt = opt_.dt;
+#pragma omp parallel for schedule(static) num_threads(opt_.threads)
+  for (long k = 0; k < m; ++k)
+  {
+    const std::int32_t i = c_.i[k], j = c_.j[k];
+    const double       rr = p_.radius[i] + p_.radius[j];
+    if ((c_.bond[k] >= 0 && b_.intact[c_.bond[k]]) || norm2(p_.pos[j] - p_.pos[i]) >= rr * rr)
+    {
+      c_.fs[k]       = {};
+      c_.touching[k] = 0;
+      cf_[k] = cmi_[k] = cmj_[k] = {};
+      ce_[k] = cslip_[k] = 0;
+      continue;
+    }
+    const auto      kin = PairKinematics::of(p_.pos[i],
+                                        p_.pos[j],
+                                        p_.radius[i],
+                                        p_.radius[j],
+                                        p_.vel[i],
+                                        p_.vel[j],
+                                        p_.omega[i],
+                                        p_.omega[j],
+                                        dt);
+    const PairForce f   = contact_.compute(kin, p_.radius[i], p_.radius[j], c_.fs[k]);
+    c_.touching[k]      = 1;
+    cf_[k]              = f.f_j;
+    cmi_[k]             = f.m_i;
+    cmj_[k]             = f.m_j;
+    ce_[k]              = f.energy;
+    cslip_[k]           = f.slip;
+  }
+}
+
+// Platens: planes x = x_left (normal +x) and x = x_right (normal -x); docs/dem-model.md Eq. 18.
+void Simulation::compute_platens()
+{
+  const long n = static_cast<long>(p_.size());
+  if (!platens_.enabled)
+    return;
+  const double dt = opt_.dt;
+  const double vl = (platens_.x_left - x_left_prev_) / dt;
+  const double vr = (platens_.x_right - x_right_prev_) / dt;
+#pragma omp parallel for schedule(static) num_threads(opt_.threads)
+  for (long i = 0; i < n; ++i)
+  {
+    Vec3         F, M;
+    double       e = 0, slip = 0, fl = 0, fr = 0;
+    const double r = p_.radius[i];
+    for (int side = 0; side < 2; ++side)
+    {
+      const double ov =
+          side == 0 ? platens_.x_left - (p_.pos[i].x - r) : (p_.pos[i].x + r) - platens_.x_right;
+      Vec3& hist = side == 0 ? wall_fs_left_[i] : wall_fs_right_[i];
+      if (ov <= 0)
+      {
+        hist = {};
+        continue;
+      }
+      PairKinematics k;
+      k.n               = {side == 0 ? 1.0 : -1.0, 0, 0};
+      k.overlap         = ov;
+      k.d               = r - ov;
+      k.cj              = -(r - 0.5 * ov) * k.n;
+      const Vec3 vr_    = p_.vel[i] + cross(p_.omega[i], k.cj) - Vec3{side == 0 ? vl : vr, 0, 0};
+      k.du_shear        = dt * (vr_ - dot(vr_, k.n) * k.n);
+      const PairForce f = platens_.law.compute(k, r, hist);
+      F += f.f_j;
+      M += f.m_j;
+      e += f.energy;
+      slip += f.slip;
+      (side == 0 ? fl : fr) = side == 0 ? f.f_j.x : -f.f_j.x;
+    }
+    pf_[i]    = F;
+    pm_[i]    = M;
+    pe_[i]    = e;
+    pslip_[i] = slip;
+    pfl_[i]   = fl;
+    pfr_[i]   = fr;
+  }
+}
+
+void Simulation::gather_forces()
+{
+  const long n = static_cast<long>(p_.size());
+#pragma omp parallel for schedule(static) num_threads(opt_.threads)
+  for (long i = 0; i < n; ++i)
+  {
+    Vec3 F = platens_.enabled ? pf_[i] : Vec3{}, M = platens_.enabled ? pm_[i] : Vec3{};
+    for (std::int64_t e = badj_start_[i]; e < badj_start_[i + 1]; ++e)
+    {
+      const std::int64_t k = badj_[e] >> 1;
+      if (badj_[e] & 1)
+      {
+        F += bf_[k];
+        M += bmj_[k];
+      }
+      else
+      {
+        F -= bf_[k];
+        M += bmi_[k];
+      }
+    }
+    for (std::int64_t e = cadj_start_[i]; e < cadj_start_[i + 1]; ++e)
+    {
+      const std::int64_t k = cadj_[e] >> 1;
+      if (cadj_[e] & 1)
+      {
+        F += cf_[k];
+        M += cmj_[k];
+      }
+      else
+      {
+        F -= cf_[k];
+        M += cmi_[k];
+      }
+    }
+    p_.force[i]  = F;
+    p_.torque[i] = M;
+  }
+}
+
+// Central difference (leapfrog) with local non-viscous damping, docs/dem-model.md Eqs. 19-20:
+//   v(n+1/2) = v(n-1/2) + dt (F + F_d)/m,  F_d,k = -alpha |F_k| sgn(v_k(n-1/2)),
+//   x(n+1) = x(n) + dt v(n+1/2); the same for rotation with M, I and omega.
+void Simulation::integrate()
+{
+  const long   n  = static_cast<long>(p_.size());
+  const double dt = opt_.dt, a = opt_.damping;
+  long         escaped = n;
+#pragma omp parallel for schedule(static) num_threads(opt_.threads) reduction(min : escaped)
+  for (long i = 0; i < n; ++i)
+  {
+    const Vec3   v = p_.vel[i], w = p_.omega[i];
+    const Vec3   F = p_.force[i], M = p_.torque[i];
+    const double m = p_.mass[i], I = p_.inertia[i];
+    if (p_.fixed[i])
+    {
+      ek_[i] = 0.5 * (m * norm2(v) + I * norm2(w));
+      ed_[i] = 0;
+      ew_[i] = -dt * (dot(F, v) + dot(M, w));
+      p_.pos[i] += dt * v;
+    }
+    else
+    {
+      const Vec3 Fd{-a * std::fabs(F.x) * sgn(v.x),
+                    -a * std::fabs(F.y) * sgn(v.y),
+                    -a * std::fabs(F.z) * sgn(v.z)};
+      const Vec3 Md{-a * std::fabs(M.x) * sgn(w.x),
+                    -a * std::fabs(M.y) * sgn(w.y),
+                    -a * std::fabs(M.z) * sgn(w.z)};
+      const Vec3 vn = v + (dt / m) * (F + Fd);
+      const Vec3 wn = w + (dt / I) * (M + Md);
+      ek_[i]        = 0.5 * (m * dot(v, vn) + I * dot(w, wn));
+      ed_[i]        = -0.5 * dt * (dot(Fd, v + vn) + dot(Md, w + wn));
+      ew_[i]        = 0;
+      p_.vel[i]     = vn;
+      p_.omega[i]   = wn;
+      p_.pos[i] += dt * vn;
+    }
+    const Vec3& x = p_.pos[i];
+    if (!(x.x > box_lo_.x && x.x < box_hi_.x && x.y > box_lo_.y && x.y < box_hi_.y &&
+          x.z > box_lo_.z && x.z < box_hi_.z))
+      escaped = std::min(escaped, i);
+  }
+  if (escaped < n)
+  {
+    const Vec3& x = p_.pos[escaped];
+    throw SimulationError(
+        "dem: particle " + std::to_string(p_.id[escaped]) + " left the domain at step " +
+        std::to_string(step_) + " (x = " + fmt(x.x) + ", " + fmt(x.y) + ", " + fmt(x.z) +
+        " m): the run is unstable (time.safety_factor = " + fmt(opt_.safety_factor) +
+        ", damping = " + fmt(opt_.damping) + ")");
+  }
+}
+
+void Simulation::update_books_and_check()
+{
+  const int t    = opt_.threads;
+  books_.bond    = deterministic_sum(be_, t);
+  books_.contact = deterministic_sum(ce_, t);
+  books_.friction += deterministic_sum(cslip_, t);
+  books_.kinetic = deterministic_sum(ek_, t);
+  books_.damping += deterministic_sum(ed_, t);
+  books_.work += deterministic_sum(ew_, t);
+  // Platens: next positions, then the work of this step's force over the centred displacement
+  // (x(n+1) - x(n-1))/2 (Eq. 4), consistent with the central-difference scheme.
+  double xl_next = platens_.x_left, xr_next = platens_.x_right;
+  if (platens_.enabled)
+  {
+    books_.contact += deterministic_sum(pe_, t);
+    books_.friction += deterministic_sum(pslip_, t);
+    force_left_  = deterministic_sum(pfl_, t);
+    force_right_ = deterministic_sum(pfr_, t);
+    const double ramp =
+        platens_.ramp_steps > 0
+            ? std::fmin(1.0,
+                        static_cast<double>(step_ + 1) / static_cast<double>(platens_.ramp_steps))
+            : 1.0;
+    const double s = platens_.step_displacement * ramp;
+    xl_next        = platens_.x_left + s;
+    xr_next        = platens_.x_right - s;
+    books_.work += force_left_ * 0.5 * (xl_next - x_left_prev_) +
+                   force_right_ * 0.5 * (x_right_prev_ - xr_next);
+  }
+  const double internal = books_.internal();
+  if (!std::isfinite(internal) || !std::isfinite(books_.work))
+    throw SimulationError("dem: the energy became non-finite at step " + std::to_string(step_) +
+                          ": the time step is unstable (time.safety_factor = " +
+                          fmt(opt_.safety_factor) + "; keep it <= 0.5)");
+  // Energy from nowhere: more than 10 % of all the energy that has passed through the books,
+  // and more than the strain energy of ten bonds at their tensile strength (1e-9 J without
+  // bonds). A stable run stays near 1 % (docs/dem-model.md Sect. 8).
+  const double excess = internal - books_.initial - books_.work;
+  const double scale  = std::fabs(books_.work) + books_.initial + books_.contact + books_.bond +
+                       books_.kinetic + books_.friction + std::fabs(books_.damping) +
+                       std::fabs(books_.broken);
+  double e_bond = 1e-9;
+  if (b_.size())
+  {
+    const BondProperties q{
+        b_.radius[0], b_.length0[0], b_.kn[0], b_.ks[0], b_.sigma_c[0], b_.tau_c[0]};
+    e_bond = 0.5 * q.sigma_c * q.sigma_c * q.area() / (q.kn);
+  }
+  if (excess > 0.1 * scale && excess > 10 * e_bond)
+    throw SimulationError("dem: energy grows without work at step " + std::to_string(step_) +
+                          " (internal energy exceeds the work done by " + fmt(excess) + " J of " +
+                          fmt(scale) + " J): the time step is unstable (time.safety_factor = " +
+                          fmt(opt_.safety_factor) + "; keep it <= 0.5)");
+  travel_ += (xl_next - platens_.x_left) + (platens_.x_right - xr_next);
+  x_left_prev_     = platens_.x_left;
+  x_right_prev_    = platens_.x_right;
+  platens_.x_left  = xl_next;
+  platens_.x_right = xr_next;
+}
+
+void Simulation::step()
+{
+  const long   n     = static_cast<long>(p_.size());
+  const double half2 = 0.25 * opt_.skin * opt_.skin;
+  double       moved = 0;
+#pragma omp parallel for schedule(static) num_threads(opt_.threads) reduction(max : moved)
+  for (long i = 0; i < n; ++i)
+    moved = std::max(moved, norm2(p_.pos[i] - pos_at_build_[i]));
+  if (moved > half2)
+    rebuild_contacts();
+  compute_bonds();
+  handle_breaks();
+  compute_contacts();
+  compute_platens();
+  gather_forces();
+  integrate();
+  update_books_and_check();
+  ++step_;
+  time_ += opt_.dt;
+}
+
+void Simulation::run(long n_steps)
+{
+  for (long k = 0; k < n_steps; ++k)
+    step();
+}
+
+} // namespace ccnbd::dem

@@ -1,0 +1,139 @@
+// Simulation state that is not the time loop: damage per particle, checkpoint save and load.
+#include "ccnbd/dem/checkpoint_io.hpp"
+#include "ccnbd/dem/simulation.hpp"
+
+namespace ccnbd::dem
+{
+std::vector<double> Simulation::damage() const
+{
+  std::vector<double> dmg(p_.size(), 0.0);
+  for (std::size_t i = 0; i < p_.size(); ++i)
+  {
+    const auto nb     = badj_start_[i + 1] - badj_start_[i];
+    long       broken = 0;
+    for (std::int64_t e = badj_start_[i]; e < badj_start_[i + 1]; ++e)
+      broken += !b_.intact[badj_[e] >> 1];
+    dmg[i] = nb ? static_cast<double>(broken) / static_cast<double>(nb) : 0.0;
+  }
+  return dmg;
+}
+
+void Simulation::save(std::ostream& os) const
+{
+  io::put_header(os, "ccnbd-dem-state", 1);
+  io::put(os,
+          p_.id,
+          p_.radius,
+          p_.mass,
+          p_.inertia,
+          p_.pos,
+          p_.pos0,
+          p_.vel,
+          p_.omega,
+          p_.force,
+          p_.torque,
+          p_.fixed);
+  io::put(os,
+          b_.i,
+          b_.j,
+          b_.radius,
+          b_.length0,
+          b_.kn,
+          b_.ks,
+          b_.sigma_c,
+          b_.tau_c,
+          b_.fn,
+          b_.fs,
+          b_.mt,
+          b_.mb,
+          b_.intact);
+  io::put(os,
+          c_.i,
+          c_.j,
+          c_.bond,
+          c_.fs,
+          c_.touching,
+          pos_at_build_,
+          wall_fs_left_,
+          wall_fs_right_,
+          events_);
+  io::put_pod(os, books_);
+  io::put_pod(os, step_);
+  io::put_pod(os, n_broken_);
+  io::put_pod(os, time_);
+  io::put_pod(os, travel_);
+  io::put_pod(os, x_left_prev_);
+  io::put_pod(os, x_right_prev_);
+  io::put_pod(os, platens_.x_left);
+  io::put_pod(os, platens_.x_right);
+  io::put_pod(os, force_left_);
+  io::put_pod(os, force_right_);
+  io::put_pod(os, box_lo_);
+  io::put_pod(os, box_hi_);
+}
+
+void Simulation::load(std::istream& is)
+{
+  io::get_header(is, "ccnbd-dem-state", 1);
+  io::get(is,
+          p_.id,
+          p_.radius,
+          p_.mass,
+          p_.inertia,
+          p_.pos,
+          p_.pos0,
+          p_.vel,
+          p_.omega,
+          p_.force,
+          p_.torque,
+          p_.fixed);
+  p_.n_owned = p_.size();
+  io::get(is,
+          b_.i,
+          b_.j,
+          b_.radius,
+          b_.length0,
+          b_.kn,
+          b_.ks,
+          b_.sigma_c,
+          b_.tau_c,
+          b_.fn,
+          b_.fs,
+          b_.mt,
+          b_.mb,
+          b_.intact);
+  ContactStore c;
+  io::get(is, c.i, c.j, c.bond, c.fs, c.touching);
+  std::vector<Vec3> pab;
+  io::get(is, pab, wall_fs_left_, wall_fs_right_, events_);
+  io::get_pod(is, books_);
+  io::get_pod(is, step_);
+  io::get_pod(is, n_broken_);
+  io::get_pod(is, time_);
+  io::get_pod(is, travel_);
+  io::get_pod(is, x_left_prev_);
+  io::get_pod(is, x_right_prev_);
+  io::get_pod(is, platens_.x_left);
+  io::get_pod(is, platens_.x_right);
+  io::get_pod(is, force_left_);
+  io::get_pod(is, force_right_);
+  io::get_pod(is, box_lo_);
+  io::get_pod(is, box_hi_);
+  const std::size_t n = p_.size();
+  pf_.assign(n, {});
+  pm_.assign(n, {});
+  pe_.assign(n, 0);
+  pslip_.assign(n, 0);
+  pfl_.assign(n, 0);
+  pfr_.assign(n, 0);
+  ek_.assign(n, 0);
+  ed_.assign(n, 0);
+  ew_.assign(n, 0);
+  build_bond_adjacency();
+  // Restore the exact Verlet list of the saved run (a rebuild here could change the list and
+  // with it the rounding of the force sums).
+  c_            = std::move(c);
+  pos_at_build_ = std::move(pab);
+  build_contact_adjacency();
+}
+} // namespace ccnbd::dem

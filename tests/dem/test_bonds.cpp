@@ -1,0 +1,141 @@
+// Two bonded particles driven kinematically (both velocities prescribed): the elastic response
+// and the breakage load equal the closed-form parallel-bond answers (docs/dem-model.md Sect. 4)
+// in tension, shear and bending.
+#include "ccnbd/dem/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace ccnbd::dem;
+
+namespace
+{
+constexpr double r = 0.37e-3, E = 2.5e9, ratio = 2.5, sigma_c = 20.5e6, tau_c = 20.5e6;
+
+struct Pair
+{
+  Simulation     sim;
+  BondProperties q;
+};
+
+Simulation make_pair(const Vec3& v1, const Vec3& w0, const Vec3& w1)
+{
+  ParticleStore p;
+  p.add(0, {0, 0, 0}, r, 3131);
+  p.add(1, {2 * r, 0, 0}, r, 3131);
+  p.fixed    = {1, 1};
+  p.vel[1]   = v1;
+  p.omega[0] = w0;
+  p.omega[1] = w1;
+  BondStore            b;
+  const BondProperties q = ParallelBondLaw::make(r, r, 2 * r, E, ratio, 1.0, sigma_c, tau_c);
+  b.resize(1);
+  b.i[0]       = 0;
+  b.j[0]       = 1;
+  b.radius[0]  = q.radius;
+  b.length0[0] = q.length0;
+  b.kn[0]      = q.kn;
+  b.ks[0]      = q.ks;
+  b.sigma_c[0] = q.sigma_c;
+  b.tau_c[0]   = q.tau_c;
+  SimulationOptions o;
+  o.dt   = 1e-8;
+  o.skin = 0.1 * r;
+  return Simulation(p, b, LinearContactLaw(E, ratio, 0.5), o);
+}
+
+const BondProperties q0 = ParallelBondLaw::make(r, r, 2 * r, E, ratio, 1.0, sigma_c, tau_c);
+} // namespace
+
+TEST(DemBond, TensionElasticAndBreakAtTensileStrength)
+{
+  const double u_rate = 0.1; // m/s: 1e-9 m per step
+  Simulation   s      = make_pair({u_rate, 0, 0}, {}, {});
+  double       fmax   = 0;
+  while (s.broken_bonds() == 0 && s.steps() < 20000)
+  {
+    s.step();
+    if (s.bonds().intact[0])
+    {
+      fmax = std::max(fmax, s.bonds().fn[0]);
+      // Elastic: F = kn_bar A (d - L0) and the force on particle 1 pulls it back.
+      if (s.steps() == 1000)
+      {
+        // The force of a step acts at the positions before that step moved them.
+        const double d = s.particles().pos[1].x - s.particles().pos[0].x - u_rate * 1e-8;
+        EXPECT_NEAR(s.bonds().fn[0], q0.kn * q0.area() * (d - 2 * r), 1e-6 * s.bonds().fn[0]);
+        EXPECT_NEAR(s.particles().force[1].x, -s.bonds().fn[0], 1e-9 * s.bonds().fn[0]);
+      }
+    }
+  }
+  ASSERT_EQ(s.events().size(), 1u);
+  EXPECT_EQ(s.events()[0].mode, 1);
+  const double F_c = sigma_c * q0.area(); // analytic breakage load
+  EXPECT_NEAR(fmax, F_c, 1e-3 * F_c);
+  const double step_force = q0.kn * q0.area() * u_rate * 1e-8;
+  EXPECT_LE(fmax, F_c + 1e-9);
+  EXPECT_GE(fmax, F_c - 1.01 * step_force);
+  EXPECT_NEAR(
+      s.events()[0].energy, 0.5 * F_c * F_c / (q0.kn * q0.area()), 2e-3 * s.events()[0].energy);
+}
+
+TEST(DemBond, ShearElasticAndBreakAtShearStrength)
+{
+  Simulation s    = make_pair({0, 0.2, 0}, {}, {});
+  double     fmax = 0;
+  while (s.broken_bonds() == 0 && s.steps() < 40000)
+  {
+    s.step();
+    if (s.bonds().intact[0])
+    {
+      fmax = std::max(fmax, norm(s.bonds().fs[0]));
+      if (s.steps() == 1000) // F_s = ks_bar A u for small u
+        EXPECT_NEAR(norm(s.bonds().fs[0]),
+                    q0.ks * q0.area() * 0.2 * 1e-8 * 1000,
+                    1e-4 * norm(s.bonds().fs[0]));
+    }
+  }
+  ASSERT_EQ(s.events().size(), 1u);
+  EXPECT_EQ(s.events()[0].mode, 2);
+  const double F_c = tau_c * q0.area();
+  EXPECT_NEAR(fmax, F_c, 2e-3 * F_c);
+}
+
+TEST(DemBond, BendingElasticAndBreakAtBendingMoment)
+{
+  // Opposite spins about z: pure bending (no shear at the contact point).
+  const double w    = 100.0; // rad/s
+  Simulation   s    = make_pair({}, {0, 0, -w}, {0, 0, w});
+  double       mmax = 0;
+  while (s.broken_bonds() == 0 && s.steps() < 40000)
+  {
+    s.step();
+    if (s.bonds().intact[0])
+    {
+      mmax = std::max(mmax, norm(s.bonds().mb[0]));
+      if (s.steps() == 1000) // M = kn_bar I theta, theta = 2 w t
+        EXPECT_NEAR(norm(s.bonds().mb[0]),
+                    q0.kn * q0.inertia() * 2 * w * 1e-8 * 1000,
+                    1e-9 * norm(s.bonds().mb[0]));
+      EXPECT_LT(norm(s.bonds().fs[0]), 1e-12);
+    }
+  }
+  ASSERT_EQ(s.events().size(), 1u);
+  EXPECT_EQ(s.events()[0].mode, 1);
+  const double M_c = sigma_c * q0.inertia() / q0.radius; // sigma = M R / I
+  EXPECT_NEAR(mmax, M_c, 1e-3 * M_c);
+}
+
+TEST(DemBond, BrokenBondBecomesFrictionalContact)
+{
+  // Push the pair together after a tensile break: the contact carries compression.
+  Simulation s = make_pair({0.1, 0, 0}, {}, {});
+  while (s.broken_bonds() == 0)
+    s.step();
+  s.particles().vel[1] = {-0.1, 0, 0};
+  for (int k = 0; k < 8000; ++k)
+    s.step();
+  EXPECT_GT(s.particles().force[1].x, 0); // pushed back: compressive contact
+  EXPECT_GT(s.books().contact, 0);
+}

@@ -1,0 +1,136 @@
+// Scenes end to end: the energy books of a small Brazilian test close within 1 % through
+// failure; a run stopped and resumed from a checkpoint equals the uninterrupted run (no AE
+// event lost); bad scene files give clear errors and no results.
+#include "ccnbd/core/error.hpp"
+#include "ccnbd/dem/run.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+using namespace ccnbd;
+using namespace ccnbd::dem;
+namespace fs = std::filesystem;
+
+namespace
+{
+const std::string tiny = CCNBD_SOURCE_DIR "/data/scenes/brazilian-tiny.toml";
+
+fs::path fresh_dir(const std::string& name)
+{
+  const fs::path d = fs::temp_directory_path() / ("ccnbd_test_dem_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+std::string write_scene(const std::string& name, const std::string& extra)
+{
+  const fs::path d = fresh_dir(name);
+  fs::create_directories(d);
+  std::ifstream in(tiny);
+  std::string   text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text += "\n" + extra + "\n";
+  std::ofstream((d / "scene.toml").string()) << text;
+  return (d / "scene.toml").string();
+}
+} // namespace
+
+TEST(DemScene, BrazilianEnergyBooksCloseThroughFailureAndResumeEqualsContinuous)
+{
+  RunOptions o;
+  o.out_dir         = fresh_dir("full").string();
+  o.threads         = 1;
+  const RunResult r = run_scene(tiny, o);
+  const auto&     j = r.summary;
+  std::cout << j["energy"].dump() << "\n" << j["packing"].dump() << "\n";
+  EXPECT_EQ(j["stop_reason"], "post-peak force below run.stop_force_fraction of the peak");
+  EXPECT_GT(j["broken_bonds"].get<long>(), 50);
+  EXPECT_GT(j["peak_force_N"].get<double>(), 0);
+  // Platen approach: 2 s (n - (ramp - 1)/2) after n >= ramp steps of s = 2e-8 m each platen.
+  const Sample& last = r.samples.back();
+  EXPECT_NEAR(last.displacement, 2 * 2e-8 * (last.step - 199.0 / 2), 1e-9 * last.displacement);
+  EXPECT_GT(j["displacement_at_peak_m"].get<double>(), 0);
+  // |E_w - (E_c + E_b + E_k + E_f + E_d + E_broken)| < 1 % of E_w at every row with E_w above
+  // 1 % of its final value, post-peak included.
+  EXPECT_LT(j["energy"]["imbalance_over_E_w_worst"].get<double>(), 0.01);
+  for (const char* f : {"force_displacement.csv",
+                        "energy.csv",
+                        "ae_events.csv",
+                        "summary.json",
+                        "used_parameters.toml",
+                        "particles.pvd",
+                        "snapshots/particles_peak100.vtu"})
+    EXPECT_TRUE(fs::exists(fs::path(o.out_dir) / f)) << f;
+  EXPECT_EQ(j["snapshots"].size(), 6u);
+
+  // Stopped at step 3000, resumed from the checkpoint at step 2000.
+  RunOptions a = o;
+  a.out_dir    = fresh_dir("part").string();
+  a.max_steps  = 3000;
+  run_scene(tiny, a);
+  RunOptions b      = o;
+  b.out_dir         = fresh_dir("resumed").string();
+  b.resume          = (fs::path(a.out_dir) / "checkpoints" / "step_0000002000.bin").string();
+  const RunResult s = run_scene(tiny, b);
+  ASSERT_EQ(s.samples.size(), r.samples.size());
+  for (std::size_t k = 0; k < r.samples.size(); ++k)
+  {
+    EXPECT_EQ(s.samples[k].force, r.samples[k].force);
+    EXPECT_EQ(s.samples[k].books.work, r.samples[k].books.work);
+  }
+  ASSERT_EQ(s.events.size(), r.events.size());
+  for (std::size_t k = 0; k < r.events.size(); ++k)
+  {
+    EXPECT_EQ(s.events[k].step, r.events[k].step);
+    EXPECT_EQ(s.events[k].id_j, r.events[k].id_j);
+  }
+}
+
+TEST(DemScene, BadScenesGiveClearErrors)
+{
+  auto message = [](const std::string& scene)
+  {
+    RunOptions o;
+    o.out_dir = (fs::path(scene).parent_path() / "out").string();
+    try
+    {
+      run_scene(scene, o);
+    }
+    catch (const InputError& e)
+    {
+      EXPECT_FALSE(fs::exists(fs::path(o.out_dir) / "summary.json"));
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string m1 = message(write_scene("bad1", "[time]\nsafety_factor = -1"));
+  EXPECT_NE(m1.find("safety_factor"), std::string::npos) << m1;
+  EXPECT_NE(m1.find("-1"), std::string::npos) << m1;
+  const std::string m2 = message(write_scene("bad2", "[platen]\nspeed = 3"));
+  EXPECT_NE(m2.find("speed"), std::string::npos) << m2;
+  const std::string m3 = message(write_scene("bad3", "[particle]\nradius_max = 0.2e-3"));
+  EXPECT_NE(m3.find("radius_min"), std::string::npos) << m3;
+  const std::string m4 =
+      message(write_scene("bad4", "[particle]\nradius_min = 1e-3\nradius_max = 1e-3"));
+  EXPECT_NE(m4.find("too large"), std::string::npos) << m4;
+}
+
+TEST(DemScene, UnstableTimeStepStopsTheRunWithoutResults)
+{
+  const std::string scene = write_scene("unstable", "[time]\nsafety_factor = 4\ndamping = 0");
+  RunOptions        o;
+  o.out_dir = (fs::path(scene).parent_path() / "out").string();
+  try
+  {
+    run_scene(scene, o);
+    FAIL() << "no error";
+  }
+  catch (const SimulationError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("unstable"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(fs::path(o.out_dir) / "summary.json"));
+  EXPECT_FALSE(fs::exists(fs::path(o.out_dir) / "force_displacement.csv"));
+}
