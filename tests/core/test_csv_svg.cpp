@@ -30,7 +30,10 @@ TEST(Csv, BadCellsNameLineColumnAndValue)
 {
   try
   {
-    parse_csv_table("step,force_N\n0,1\n1,nan\n", "t.csv");
+    const auto t = parse_csv_table("step,force_N,mode\n0,1,shear\n1,nan,tensile\n", "t.csv");
+    EXPECT_EQ(t.text[0][2], "shear"); // text cells are kept
+    EXPECT_DOUBLE_EQ(t.at(0, 1), 1.0);
+    t.values("force_N");
     FAIL();
   }
   catch (const InputError& e)
