@@ -1,12 +1,20 @@
 // ccnbd report: the comparison report for a set of CCNBD specimens.
 #include "commands.hpp"
 
+#include "ccnbd/compare/gmethod_run.hpp"
+#include "ccnbd/compare/kic.hpp"
 #include "ccnbd/compare/report.hpp"
+#include "ccnbd/core/output.hpp"
+#include "ccnbd/core/version.hpp"
+#include "ccnbd/dem/run.hpp"
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/log.hpp"
 #include "ccnbd/core/reference.hpp"
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 namespace ccnbd::cli
 {
@@ -29,11 +37,109 @@ compare::Method pending(const std::string& key, const std::string& label, const 
   return m;
 }
 
+std::string slurp(const std::string& path)
+{
+  std::ifstream in(path);
+  if (!in)
+    throw InputError(path + ": cannot open");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// FNV-1a, for cache keys: the same inputs give the same folder name.
+std::string fnv1a(const std::string& text)
+{
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text)
+    h = (h ^ c) * 1099511628211ull;
+  char b[17];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+  return b;
+}
+
+// The DEM G-method (issues 4 and 6): the scene of the specimen (the given scene with the
+// specimen swapped in), run to post-peak, then `ccnbd gmethod` on its output. A run whose
+// inputs (scene text, specimen row, toolkit version) did not change is reused from the cache.
+compare::Method dem_gmethod(const std::string& scene_path, const std::string& specimens_path,
+                            const std::string& cache_dir, double E, double nu,
+                            const std::string& elastic_source, int threads)
+{
+  compare::Method m;
+  m.key       = "g_method";
+  m.label     = "DEM G-method";
+  m.paper_key = "g_method";
+  m.source    = "ccnbd dem run " + scene_path + " (specimen swapped in), then ccnbd gmethod with E = " +
+             std::to_string(E / 1e9) + " GPa, nu = " + std::to_string(nu) + " (" + elastic_source +
+             ")";
+  m.run = [=](const Specimen& s) {
+    const std::string scene_text = slurp(scene_path) + "\n[scene]\nspecimen = " + s.name +
+                                   "\nspecimens = " +
+                                   std::filesystem::absolute(specimens_path).string() + "\n";
+    std::ostringstream row;
+    row.precision(17);
+    row << s.R << s.B << s.alpha0 << s.alpha1 << s.Pmax;
+    const std::string key = fnv1a(scene_text + row.str() + version_string());
+    const std::string dir = cache_dir + "/dem-" + s.name + "-" + key;
+    const std::string summary_path = dir + "/summary.json";
+    compare::MethodResult r;
+    if (!std::filesystem::exists(summary_path))
+    {
+      std::filesystem::create_directories(cache_dir);
+      const std::string scene_file = cache_dir + "/scene-" + s.name + "-" + key + ".toml";
+      write_file_atomic(scene_file, scene_text);
+      log::info("report: DEM run of " + s.name + " (" + scene_path + ")");
+      dem::RunOptions o;
+      o.out_dir = dir;
+      o.threads = threads;
+      dem::run_scene(scene_file, o);
+    }
+    else
+      log::info("report: DEM run of " + s.name + " reused from " + dir);
+    const auto g = meshes::ChevronGeometry::from_notch(s.R, s.B, s.a0(), s.a1());
+    compare::GMethodOptions go;
+    go.E              = E;
+    go.nu             = nu;
+    go.elastic_source = elastic_source;
+    const auto gm = compare::run_gmethod(
+      compare::read_ae_events(dir + "/ae_events.csv"),
+      compare::read_energy_samples(dir + "/energy.csv", dir + "/force_displacement.csv"), g, go);
+    compare::write_gmethod_outputs(gm, go, g, dir + "/gmethod", "ccnbd report");
+    if (gm.regression.groups.empty())
+    {
+      r.reason = "G-method regression impossible: " +
+                 (gm.warnings.empty() ? std::string("no groups") : gm.warnings.front());
+      return r;
+    }
+    std::ifstream in(summary_path);
+    const auto    summary = nlohmann::json::parse(in);
+    r.computed            = true;
+    r.kic                 = gm.kic_plane_strain;
+    r.flags               = gm.warnings;
+    const double pmax     = summary.value("peak_force_N", 0.0);
+    if (pmax > 0 && std::abs(pmax / s.Pmax - 1) > 0.1)
+      r.flags.push_back("DEM peak force " + std::to_string(pmax) + " N differs from the test's " +
+                        std::to_string(s.Pmax) + " N by more than 10 % (material not calibrated)");
+    r.details = {{"run_dir", dir},
+                 {"G_J_per_m2", gm.regression.G_mean},
+                 {"G_sd_J_per_m2", gm.regression.G_sd},
+                 {"kic_plane_stress_Pa_sqrt_m", gm.kic_plane_stress},
+                 {"dem_peak_force_N", pmax},
+                 {"dem_summary", summary}};
+    return r;
+  };
+  return m;
+}
+
 void add_report(CLI::App& app, Common& common)
 {
   struct Options
   {
     std::string specimens, out = "out/report", reference;
+    std::string dem_scene = "data/scenes/ccnbd-c8-coarse.toml";
+    std::vector<std::string> methods = {"isrm", "wang2013", "fem_stca", "fem_curved", "fem_isok",
+                                        "g_method", "cohesive"};
+    int threads = 1;
   };
   auto  opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
@@ -50,6 +156,16 @@ void add_report(CLI::App& app, Common& common)
                   "reference values (quantity,value,unit,source); default: data/reference-kic.csv "
                   "next to the specimen file")
     ->check(CLI::ExistingFile);
+  cmd->add_option("--dem-scene", opt->dem_scene,
+                  "DEM scene for the G-method (the specimen is swapped in per row)")
+    ->capture_default_str()
+    ->check(CLI::ExistingFile);
+  cmd->add_option("--methods", opt->methods,
+                  "methods to run: the Y* columns of the file (isrm, wang2013, ...), fem_stca, "
+                  "fem_curved, fem_isok, g_method, cohesive")
+    ->delimiter(',')
+    ->capture_default_str();
+  cmd->add_option("--threads", opt->threads, "threads of the DEM runs")->check(CLI::Range(1, 256));
   cmd->callback([opt, &common] {
     const auto set = read_specimens(opt->specimens);
     const auto ref_path =
@@ -60,19 +176,36 @@ void add_report(CLI::App& app, Common& common)
     const auto  it   = refs.find("kic_scb_dazhou_mean");
     if (it == refs.end())
       throw InputError(ref_path + ": no quantity 'kic_scb_dazhou_mean' (the SCB reference K_IC)");
-    auto methods = compare::file_ystar_methods(set);
-    methods.push_back(pending("fem_stca", "our FEM, STCA Y*_min",
-                              "not available in this build yet (issue 10: ccnbd ystar)"));
-    methods.push_back(pending("fem_curved", "our FEM, DEM critical front",
-                              "not available in this build yet (issue 7: curved-front Y*)"));
-    methods.push_back(pending("fem_isok", "our FEM, iso-K front",
-                              "not available in this build yet (issue 7: iso-K front)"));
-    methods.push_back(pending("g_method", "DEM G-method",
-                              "not available in this build yet (issues 4 and 6: ccnbd dem run, "
-                              "ccnbd gmethod)",
-                              "g_method"));
-    methods.push_back(pending("cohesive", "cohesive-crack model",
-                              "not available in this build yet (issue 8: ccnbd cohesive)"));
+    // E and nu of the DEM material: our UCS scene is not calibrated yet, so the paper's UCS
+    // values (Sect. 4.1) are used, and the report says so.
+    const auto E_ref = refs.find("dem_E_ucs"), nu_ref = refs.find("dem_nu_ucs");
+    if (E_ref == refs.end() || nu_ref == refs.end())
+      throw InputError(ref_path + ": no quantities 'dem_E_ucs' and 'dem_nu_ucs'");
+    std::vector<compare::Method> all = compare::file_ystar_methods(set);
+    all.push_back(pending("fem_stca", "our FEM, STCA Y*_min",
+                          "not available in this build yet (issue 10: ccnbd ystar)"));
+    all.push_back(pending("fem_curved", "our FEM, DEM critical front",
+                          "not available in this build yet (issue 7: curved-front Y*)"));
+    all.push_back(pending("fem_isok", "our FEM, iso-K front",
+                          "not available in this build yet (issue 7: iso-K front)"));
+    all.push_back(dem_gmethod(opt->dem_scene, opt->specimens, opt->out + "/cache",
+                              E_ref->second.value, nu_ref->second.value,
+                              "the paper's UCS values, " + E_ref->second.source, opt->threads));
+    all.push_back(pending("cohesive", "cohesive-crack model",
+                          "not available in this build yet (issue 8: ccnbd cohesive)"));
+    std::vector<compare::Method> methods;
+    for (const auto& key : opt->methods)
+    {
+      const auto it = std::find_if(all.begin(), all.end(), [&](auto& m) { return m.key == key; });
+      if (it == all.end())
+      {
+        std::string valid;
+        for (const auto& m : all)
+          valid += (valid.empty() ? "" : ", ") + m.key;
+        throw InputError("--methods: unknown method '" + key + "' (valid: " + valid + ")");
+      }
+      methods.push_back(*it);
+    }
     auto report = compare::build_report(set, methods, it->second.value, it->second.source);
     compare::write_report(report, opt->out, common.command_line);
     log::info("wrote " + opt->out + "/report.html, report.md, results.json");

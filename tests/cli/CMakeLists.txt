@@ -70,7 +70,12 @@ ccnbd_cli_test(mesh_unknown_specimen RC 2 OUT "--specimen: value 'C-99' is not i
                CMD mesh --specimens ${data}/dazhou-ccnbd.csv --specimen C-99 --notch
                    --out ${work}/mesh_unknown_specimen/out)
 ccnbd_cli_test(report_dazhou RC 0 OUT "wrote .*report.html" FILE ${work}/report_dazhou/out/report.html
-               CMD report --specimens ${data}/dazhou-ccnbd.csv --out ${work}/report_dazhou/out)
+               CMD report --specimens ${data}/dazhou-ccnbd.csv --out ${work}/report_dazhou/out
+                   --methods isrm,wang2013,cohesive)
+ccnbd_cli_test(report_unknown_method RC 2 OUT "--methods: unknown method 'fem' \\(valid: isrm, wang2013"
+               NOFILE ${work}/report_unknown_method/out
+               CMD report --specimens ${data}/dazhou-ccnbd.csv --out ${work}/report_unknown_method/out
+                   --methods isrm,fem)
 ccnbd_cli_test(report_bad_row RC 2 OUT "bad_radius.csv:3: field 'R_mm'"
                NOFILE ${work}/report_bad_row/out
                CMD report --specimens ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_radius.csv
