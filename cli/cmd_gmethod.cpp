@@ -5,6 +5,7 @@
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/log.hpp"
 #include "ccnbd/core/specimen.hpp"
+#include "ccnbd/dem/scene.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -28,9 +29,18 @@ meshes::ChevronGeometry geometry_of_run(const std::string& dir,
   const std::string path = dir + "/summary.json";
   std::ifstream     in(path);
   if (!in)
-    throw InputError(dir + ": no summary.json with the specimen geometry; give --specimens FILE "
-                           "--specimen NAME");
-  const auto  j = nlohmann::json::parse(in);
+    throw InputError(dir + ": no summary.json naming the scene or the geometry; give "
+                           "--specimens FILE --specimen NAME");
+  const auto j = nlohmann::json::parse(in);
+  // A DEM run names its scene; the scene names the specimen and its chevron geometry.
+  if (j.contains("scene") && j["scene"].is_string() && std::filesystem::exists(j["scene"].get<std::string>()))
+  {
+    const auto scene = dem::read_scene(j["scene"].get<std::string>());
+    if (scene.chevron)
+      return *scene.chevron;
+    throw InputError(path + ": the run's scene " + scene.path + " is a '" + scene.shape +
+                     "' specimen, not a chevron-notched disc");
+  }
   const auto& s = j.contains("geometry") ? j["geometry"] : j;
   for (const char* k : {"R_m", "B_m", "a0_m", "a1_m"})
     if (!s.contains(k))
@@ -74,6 +84,9 @@ void add_gmethod(CLI::App& app, Common& common)
   cmd->add_option("--max-fraction", opt->g.max_fraction,
                   "widest group as a fraction of the samples on the shorter side of the peak")
     ->check(CLI::Range(0.01, 1.0));
+  cmd->add_option("--subtract-damping", opt->g.subtract_damping,
+                  "E_s without the work of numerical damping (E_d_J column), true or false")
+    ->capture_default_str();
   cmd->add_option("--slices", opt->g.rule.slices, "thickness slices of the outline rule")
     ->check(CLI::Range(1, 1000));
   cmd->add_option("--gap-factor", opt->g.rule.gap_factor,
@@ -83,7 +96,7 @@ void add_gmethod(CLI::App& app, Common& common)
     const auto g      = geometry_of_run(opt->dir, opt->specimens, opt->specimen);
     auto       events = compare::read_ae_events(opt->dir + "/ae_events.csv");
     auto       energy = compare::read_energy_samples(opt->dir + "/energy.csv",
-                                                        opt->dir + "/force_displacement.csv");
+                                                        opt->dir + "/force_displacement.csv", opt->g.subtract_damping);
     opt->g.E          = 1e9 * opt->E_GPa;
     opt->g.nu         = opt->nu;
     opt->g.elastic_source = "given on the command line (--E, --nu)";

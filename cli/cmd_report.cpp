@@ -103,7 +103,7 @@ compare::Method dem_gmethod(const std::string& scene_path, const std::string& sp
     go.elastic_source = elastic_source;
     const auto gm = compare::run_gmethod(
       compare::read_ae_events(dir + "/ae_events.csv"),
-      compare::read_energy_samples(dir + "/energy.csv", dir + "/force_displacement.csv"), g, go);
+      compare::read_energy_samples(dir + "/energy.csv", dir + "/force_displacement.csv", go.subtract_damping), g, go);
     compare::write_gmethod_outputs(gm, go, g, dir + "/gmethod", "ccnbd report");
     if (gm.regression.groups.empty())
     {

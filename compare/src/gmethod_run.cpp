@@ -36,7 +36,9 @@ std::vector<AeEvent> read_ae_events(const std::string& path)
   return ev;
 }
 
-std::vector<EnergySample> read_energy_samples(const std::string& path, const std::string& force_path)
+std::vector<EnergySample> read_energy_samples(const std::string& path,
+                                              const std::string& force_path,
+                                              bool               subtract_damping)
 {
   const auto t  = read_csv_table(path);
   const int  cs = require(t, {"step"});
@@ -65,6 +67,7 @@ std::vector<EnergySample> read_energy_samples(const std::string& path, const std
   if (ces < 0)
     for (const char* n : {"E_w_J", "E_c_J", "E_b_J", "E_k_J", "E_f_J"})
       parts.push_back(require(t, {n}));
+  const int cd = subtract_damping ? t.find_column({"E_d_J"}) : -1;
   std::vector<EnergySample> s;
   for (std::size_t i = 0; i < t.rows.size(); ++i)
   {
@@ -74,6 +77,8 @@ std::vector<EnergySample> read_energy_samples(const std::string& path, const std
     e.fracture_energy = ces >= 0 ? t.at(i, ces)
                                  : t.at(i, parts[0]) - (t.at(i, parts[1]) + t.at(i, parts[2]) +
                                                         t.at(i, parts[3]) + t.at(i, parts[4]));
+    if (cd >= 0)
+      e.fracture_energy -= t.at(i, cd);
     s.push_back(e);
   }
   return s;
@@ -193,6 +198,9 @@ nlohmann::json to_json(const GMethodReport& r, const GMethodOptions& o)
                        {"min_events", o.rule.min_events},
                        {"gap_factor", o.rule.gap_factor},
                        {"notch_area", "excluded: the area is the newly cracked area"}};
+  j["energy"] = o.subtract_damping
+                  ? "E_s = E_w - (E_c + E_b + E_k + E_f + E_d): Eq. 8 less the damping work E_d"
+                  : "E_s = E_w - (E_c + E_b + E_k + E_f): Eq. 8";
   j["n_events"]      = r.n_events;
   j["outline_max_gap_m"] = r.max_gap;
   j["raw_area_decreases"] = r.area_decreases;

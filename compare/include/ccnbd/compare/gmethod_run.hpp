@@ -25,6 +25,7 @@ struct GMethodOptions
   double      nu = 0; ///< Poisson's ratio
   std::string elastic_source; ///< where E and nu come from (stated in the output)
   int         min_events = 50; ///< fewer AE events in the whole run: warning
+  bool        subtract_damping = true; ///< E_s without the damping work (read_energy_samples)
 };
 
 /// One of the paper's six stages (Fig. 5 and 6): 60, 75, 90, 95, 100 % of the peak force before
@@ -56,8 +57,12 @@ GMethodReport run_gmethod(std::vector<AeEvent>           events,
 
 /// Reads DIR/ae_events.csv and DIR/energy.csv (InputError on missing files or columns).
 std::vector<AeEvent>      read_ae_events(const std::string& path);
+/// With `subtract_damping` and an E_d_J column (energy dissipated by numerical damping), E_s is
+/// E_w - (E_c + E_b + E_k + E_f + E_d): damping work is not fracture energy. The paper's Eq. 8
+/// has no damping term (its DEM reported none); without E_d_J the flag changes nothing.
 std::vector<EnergySample> read_energy_samples(const std::string& path,
-                                              const std::string& force_path = "");
+                                              const std::string& force_path       = "",
+                                              bool               subtract_damping = false);
 
 /// gmethod.json, energy_area.csv, fronts.csv (the six stages), critical_front.csv (the front at
 /// peak as a polyline for `ccnbd mesh --front`), fronts.svg (Fig. 6), energy_area.svg (Fig. 7).
