@@ -9,6 +9,7 @@
 #include "ccnbd/dem/run.hpp"
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/log.hpp"
+#include "ccnbd/core/numbers.hpp"
 #include "ccnbd/core/reference.hpp"
 
 #include <algorithm>
@@ -37,16 +38,6 @@ compare::Method pending(const std::string& key, const std::string& label, const 
   return m;
 }
 
-std::string slurp(const std::string& path)
-{
-  std::ifstream in(path);
-  if (!in)
-    throw InputError(path + ": cannot open");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // FNV-1a, for cache keys: the same inputs give the same folder name.
 std::string fnv1a(const std::string& text)
 {
@@ -73,7 +64,7 @@ compare::Method dem_gmethod(const std::string& scene_path, const std::string& sp
              std::to_string(E / 1e9) + " GPa, nu = " + std::to_string(nu) + " (" + elastic_source +
              ")";
   m.run = [=](const Specimen& s) {
-    const std::string scene_text = slurp(scene_path) + "\n[scene]\nspecimen = " + s.name +
+    const std::string scene_text = read_text_file(scene_path, "DEM scene") + "\n[scene]\nspecimen = " + s.name +
                                    "\nspecimens = " +
                                    std::filesystem::absolute(specimens_path).string() + "\n";
     std::ostringstream row;

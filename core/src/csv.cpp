@@ -9,20 +9,6 @@
 
 namespace ccnbd
 {
-namespace
-{
-std::vector<std::string> split(const std::string& line)
-{
-  std::vector<std::string> out;
-  std::string              cell;
-  std::istringstream       is(line);
-  while (std::getline(is, cell, ','))
-    out.push_back(trim(cell));
-  if (!line.empty() && line.back() == ',')
-    out.emplace_back();
-  return out;
-}
-} // namespace
 
 std::size_t CsvTable::column(const std::string& name) const
 {
@@ -76,7 +62,7 @@ CsvTable parse_csv_table(const std::string& text, const std::string& path)
     const std::string line = trim(raw);
     if (line.empty() || line[0] == '#')
       continue;
-    auto cells = split(line);
+    auto cells = split_csv_line(line);
     if (t.columns.empty())
     {
       t.columns = cells;
@@ -100,11 +86,6 @@ CsvTable parse_csv_table(const std::string& text, const std::string& path)
 
 CsvTable read_csv_table(const std::string& path)
 {
-  std::ifstream in(path);
-  if (!in)
-    throw InputError(path + ": cannot open the table");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_csv_table(ss.str(), path);
+  return parse_csv_table(read_text_file(path, "table"), path);
 }
 } // namespace ccnbd

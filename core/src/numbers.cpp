@@ -1,8 +1,11 @@
 #include "ccnbd/core/numbers.hpp"
 
+#include "ccnbd/core/error.hpp"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 
 namespace ccnbd
@@ -14,6 +17,28 @@ std::string trim(std::string_view text)
     return {};
   const auto last = text.find_last_not_of(" \t\r\n");
   return std::string(text.substr(first, last - first + 1));
+}
+
+std::vector<std::string> split_csv_line(const std::string& line)
+{
+  std::vector<std::string> out;
+  std::string              cell;
+  std::istringstream       is(line);
+  while (std::getline(is, cell, ','))
+    out.push_back(trim(cell));
+  if (!line.empty() && line.back() == ',')
+    out.emplace_back();
+  return out;
+}
+
+std::string read_text_file(const std::string& path, const std::string& what)
+{
+  std::ifstream in(path);
+  if (!in)
+    throw InputError(path + ": cannot open the " + what);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
 std::optional<double> parse_finite_double(std::string_view text)

@@ -157,12 +157,7 @@ void ParameterSet::parse_text(const std::string& text, const std::string& path)
 
 void ParameterSet::parse_file(const std::string& path)
 {
-  std::ifstream in(path);
-  if (!in)
-    throw InputError(path + ": cannot open the parameter file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  parse_text(ss.str(), path);
+  parse_text(read_text_file(path, "parameter file"), path);
 }
 
 const ParameterSet::Entry& ParameterSet::find(const std::string& name, Kind kind) const

@@ -12,18 +12,6 @@ namespace ccnbd
 {
 namespace
 {
-std::vector<std::string> split_csv(const std::string& line)
-{
-  std::vector<std::string> out;
-  std::string              cell;
-  std::istringstream       is(line);
-  while (std::getline(is, cell, ','))
-    out.push_back(trim(cell));
-  if (!line.empty() && line.back() == ',')
-    out.emplace_back();
-  return out;
-}
-
 bool starts_with(const std::string& s, const std::string& prefix)
 {
   return s.size() > prefix.size() && s.compare(0, prefix.size(), prefix) == 0;
@@ -99,7 +87,7 @@ SpecimenSet parse_specimens(const std::string& text, const std::string& path)
     }
     if (header.empty())
     {
-      header      = split_csv(line);
+      header      = split_csv_line(line);
       header_line = lineno;
       std::set<std::string> seen;
       for (const auto& h : header)
@@ -128,7 +116,7 @@ SpecimenSet parse_specimens(const std::string& text, const std::string& path)
       continue;
     }
 
-    const auto cells = split_csv(line);
+    const auto cells = split_csv_line(line);
     if (cells.size() != header.size())
       fail(path,
            lineno,
@@ -193,11 +181,6 @@ SpecimenSet parse_specimens(const std::string& text, const std::string& path)
 
 SpecimenSet read_specimens(const std::string& path)
 {
-  std::ifstream in(path);
-  if (!in)
-    throw InputError(path + ": cannot open the specimen file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_specimens(ss.str(), path);
+  return parse_specimens(read_text_file(path, "specimen file"), path);
 }
 } // namespace ccnbd

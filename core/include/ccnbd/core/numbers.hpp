@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace ccnbd
 {
@@ -13,6 +14,12 @@ std::optional<double> parse_finite_double(std::string_view text);
 
 /// `text` without leading and trailing white space.
 std::string trim(std::string_view text);
+
+/// The fields of one CSV line, each trimmed (no quoting; a trailing comma gives an empty field).
+std::vector<std::string> split_csv_line(const std::string& line);
+
+/// The whole content of a text file; InputError "<path>: cannot open the <what>" if it cannot.
+std::string read_text_file(const std::string& path, const std::string& what);
 
 /// A closed, open or half-open interval of valid values, printable in error messages.
 struct Range
