@@ -1,0 +1,102 @@
+// Linear isotropic small-strain elasticity on a gmsh tetrahedral mesh (mesh contract:
+// meshes/include/ccnbd/meshes/mesh_contract.hpp), deal.II 9.4 + Trilinos ML, MPI-ready
+// (parallel::shared triangulation on MPI_COMM_WORLD; one rank by default).
+//
+// Boundary conditions by physical tag: ligament (11) u_y = 0, symmetry_z (12) u_z = 0,
+// symmetry_x (13) u_x = 0; crack_face (10), outer (1), kerf_wall (14) traction-free; load_patch
+// (2) carries a normal pressure (uniform, or the Hertz profile p0 sqrt(1 - (y/b)^2) scaled to a
+// given resultant force). Elements: FE_SimplexP<3>(p)^3 with MappingFE(FE_SimplexP<3>(1)).
+// Solver: CG preconditioned by smoothed-aggregation AMG (Trilinos ML) that is given the six
+// rigid-body modes as its near null space (../shared/notes/fem-methods.md, sections 3.4, 5).
+// The deal.II objects live behind a pointer (model_impl.hpp) so this header stays light.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ccnbd::fem
+{
+/// Makes sure MPI is initialised (MPI_Init on first use, MPI_Finalize at exit).
+void ensure_mpi();
+int  mpi_rank();
+int  mpi_size();
+
+struct Material
+{
+  double E  = 1e9;  ///< Young's modulus [Pa]
+  double nu = 0.25; ///< Poisson's ratio
+  /// E' = E/(1 - nu^2): the plane-strain convention used along the whole 3D front.
+  double plane_strain_modulus() const { return E / (1.0 - nu * nu); }
+};
+
+struct Load
+{
+  enum class Profile
+  {
+    uniform, ///< normal pressure `pressure` on load_patch (negative = tension)
+    hertz    ///< p(y) = p0 sqrt(1 - (y/b)^2), p0 chosen so that the x-resultant is `force`
+  };
+  Profile profile    = Profile::uniform;
+  double  pressure   = 0; ///< [Pa]
+  double  force      = 0; ///< [N]: sum over the model's load patches of |F_x|
+  double  half_width = 0; ///< b [m] of the Hertz strip (y measured from the load line y = 0)
+};
+
+struct SolverOptions
+{
+  double rel_tol        = 1e-10; ///< CG stop: ||r|| <= rel_tol ||b||
+  int    max_iterations = 4000;
+};
+
+/// Sizes, iteration counts and the time split of one solve [s].
+struct SolveStats
+{
+  std::size_t n_cells = 0, n_dofs = 0;
+  int         iterations = 0, n_ranks = 1;
+  bool        converged = false;
+  double      residual  = 0;
+  double      t_read = 0, t_setup = 0, t_assemble = 0, t_precondition = 0, t_solve = 0;
+};
+
+/// A pin: component `component` fixed to 0 at the support point nearest `point` (removes a
+/// rigid-body mode that the symmetry conditions leave free; the load must be balanced).
+struct PointConstraint
+{
+  std::array<double, 3> point{};
+  int                   component = 0;
+};
+
+class ElasticModel
+{
+public:
+  /// Reads `msh_path` (MSH 4.1 ASCII, stream reader), refines it `n_refinements` times.
+  ElasticModel(const std::string& msh_path, int degree = 2, int n_refinements = 0);
+  ~ElasticModel();
+  ElasticModel(const ElasticModel&)            = delete;
+  ElasticModel& operator=(const ElasticModel&) = delete;
+
+  void add_point_constraint(const PointConstraint& c);
+
+  /// Assembles and solves. Throws std::runtime_error if a tag the model needs is missing.
+  const SolveStats& solve(const Material& m, const Load& load, const SolverOptions& opt = {});
+
+  /// Strain energy of the model U = f.u/2 [J] (work-conjugate: C = 2U/P^2 at fixed load shape).
+  double strain_energy() const;
+  /// Sum of |F_x| (Hertz) or |F_y| (uniform) of the applied patch tractions [N].
+  double            applied_force() const { return applied_force_; }
+  const SolveStats& stats() const { return stats_; }
+  /// Writes the displacement (and material id) as VTU (rank 0 writes; atomic rename).
+  void write_vtu(const std::string& path) const;
+
+  struct Impl;
+  Impl&       impl() { return *impl_; }
+  const Impl& impl() const { return *impl_; }
+
+private:
+  std::unique_ptr<Impl> impl_;
+  SolveStats            stats_;
+  double                applied_force_ = 0;
+};
+} // namespace ccnbd::fem

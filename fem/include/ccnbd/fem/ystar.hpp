@@ -1,0 +1,81 @@
+// Y*(alpha) of a CCNBD specimen under the straight-through crack assumption (STCA), and Y*_min
+// from a fitted minimum: Y* = K B sqrt(D) / P (ISRM 1995, Eq. 1: K_IC = P_max/(B sqrt(D)) Y*_min).
+//
+// At each crack length a = alpha R the 1/8 model (meshes/ccnbd_mesh.hpp) is solved with the
+// diametral load as a Hertz pressure over the platen contact strip (contact.hpp), and the domain
+// integrals give J(s), K_I(s) along the front x = a, 0 <= z <= b(a)/2. Three definitions:
+//   energy   Y*_G    = (B sqrt(D)/P) sqrt(E' G_avg),  G_avg = int J ds / L (what compliance and
+//                      slice-synthesis STCA calibrations mean; ../shared/notes/fem-methods.md s. 0)
+//   mid      Y*_mid  = (B sqrt(D)/P) K_J(z = 0)        (mid-thickness, from J)
+//   meanK    Y*_K    = (B sqrt(D)/P) mean_s K_I(s)     (interaction integral, length-weighted)
+// plus the global check Y*_C from the compliance: G = 2 dU_model/dA_model from a least-squares
+// polynomial (degree <= 4) of the strain energy against the model's crack area along the curve.
+#pragma once
+
+#include "ccnbd/core/params.hpp"
+#include "ccnbd/core/specimen.hpp"
+#include "ccnbd/fem/contact.hpp"
+#include "ccnbd/fem/domain_integral.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace ccnbd::fem
+{
+/// The FEM parameters of `ccnbd ystar`, declared once: sections material, platen, load, ystar,
+/// fem, rings.
+ParameterSet ystar_parameters();
+
+struct AlphaPoint
+{
+  double      alpha = 0, a = 0, b = 0; ///< crack length ratio, a [m], ligament width b(a) [m]
+  double      Y_energy = 0, Y_mid = 0, Y_meanK = 0, Y_compliance = 0; ///< 0: not available
+  double      G_avg = 0, U_model = 0, int_J = 0;                      ///< [J/m^2], [J], [J/m]
+  double      ring_spread = 0;                                        ///< worst interior point [1]
+  std::size_t n_dofs = 0, n_cells = 0;
+  int         iterations = 0;
+  bool        converged  = false;
+  double      t_mesh = 0, t_read = 0, t_setup = 0, t_assemble = 0, t_precondition = 0, t_solve = 0,
+         t_integrals = 0;
+  std::vector<FrontPointResult> front;
+  std::vector<std::string>      flags; ///< e.g. "front_too_short", "rings_disagree"
+};
+
+struct FittedMinimum
+{
+  std::string definition;
+  double      alpha_m = 0, ymin = 0;
+  bool        interior = false; ///< the fitted vertex lies inside the sampled alpha range
+};
+
+struct YstarResult
+{
+  Specimen                   specimen;
+  HertzContact               contact;
+  double                     P = 0, E_prime = 0, nu = 0;
+  double                     patch_half_width = 0; ///< used: Hertz b times load.patch_scale [m]
+  std::vector<AlphaPoint>    curve;
+  std::vector<FittedMinimum> minima;          ///< energy, mid, meanK
+  std::string                parameters_text; ///< the used parameters (both sets)
+  std::string                vtu_path;        ///< written at alpha_m (energy), if requested
+  double                     wall_s = 0;
+};
+
+/// Runs the sweep. `workdir` receives the meshes; `vtu_path` ("" = none) the solution at alpha_m.
+YstarResult compute_ystar(const Specimen&     s,
+                          const ParameterSet& fem_params,
+                          const ParameterSet& mesh_params,
+                          const std::string&  workdir,
+                          const std::string&  vtu_path = "");
+
+/// Least-squares quadratic through the (up to) 5 points around the smallest sample; the vertex.
+FittedMinimum fit_minimum(const std::vector<double>& alpha,
+                          const std::vector<double>& y,
+                          const std::string&         definition);
+
+nlohmann::json to_json(const YstarResult& r);
+/// front_K.csv: one row per (alpha, front point), units in the column names.
+std::string front_csv(const YstarResult& r);
+} // namespace ccnbd::fem
