@@ -84,3 +84,13 @@ ccnbd_cli_test(dem_run_help RC 0 OUT "force_displacement.csv.*--out.*--threads.*
                CMD dem run --help)
 ccnbd_cli_test(dem_run_missing_scene RC nonzero OUT "does not exist"
                CMD dem run ${work}/none.toml --out ${work}/dem_run_missing_scene)
+ccnbd_cli_test(ystar_help RC 0 OUT "Y\\*\\(alpha\\).*--specimens.*--convergence" CMD ystar --help)
+ccnbd_cli_test(ystar_unknown_specimen RC 2 OUT "--specimen 'C-99' is not in"
+               NOFILE ${work}/ystar_unknown_specimen/out
+               CMD ystar --specimens ${data}/dazhou-ccnbd.csv --specimen C-99
+                   --out ${work}/ystar_unknown_specimen/out)
+ccnbd_cli_test(ystar_bad_set RC 2 OUT "--set 'n_alpha': expected key=value"
+               NOFILE ${work}/ystar_bad_set/out
+               CMD ystar --specimens ${data}/dazhou-ccnbd.csv --specimen C-8 --set n_alpha
+                   --out ${work}/ystar_bad_set/out)
+ccnbd_cli_test(validate_help RC 0 OUT "penny-shaped crack.*--level" CMD validate --help)
