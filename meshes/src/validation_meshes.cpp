@@ -382,4 +382,91 @@ make_brazilian_crack_mesh(const BrazilianCrackSpec& s0, const std::string& path,
   return info;
 }
 
+double scb_geometry_factor(double b, double s)
+{
+  return -1.297 + 9.516 * s - (0.47 + 16.457 * s) * b + (1.071 + 34.401 * s) * b * b;
+}
+
+// Semi-circular bend specimen (Kuruppu et al. 2014); 1/4 model y >= 0, z >= 0.
+MeshInfo make_scb_mesh(const ScbSpec& s0, const std::string& path, int n_front)
+{
+  ScbSpec s = s0;
+  require(s.R > 0 && s.B > 0, "scb: R = " + num(s.R) + " m and B = " + num(s.B) +
+                                " m must be positive");
+  require(s.a > 0 && s.a < 0.8 * s.R, "scb: notch length a = " + num(s.a) +
+                                         " m must lie in (0, 0.8 R)");
+  require(s.S > s.support_half_width && s.S + s.support_half_width < s.R,
+          "scb: support half-span S = " + num(s.S) + " m must lie in (support_half_width, R - "
+                                                     "support_half_width)");
+  require(s.patch_half_width > 0 && s.patch_half_width < 0.3 * s.R,
+          "scb: patch_half_width = " + num(s.patch_half_width) + " m must lie in (0, 0.3 R)");
+  require(s.support_half_width > 0, "scb: support_half_width must be positive");
+  require(n_front >= 2, "scb: n_front_points must be >= 2");
+  if (s.h_front <= 0)
+    s.h_front = s.a / 10;
+  if (s.h_global <= 0)
+    s.h_global = s.R / 5;
+  GmshModel    session("scb");
+  const double zt  = 0.5 * s.B;
+  const int    cyl = occ::addCylinder(0, 0, 0, 0, 0, zt, s.R);
+  const int    box = occ::addBox(0, 0, 0, 2 * s.R, 2 * s.R, s.B);
+  gmsh::vectorpair              body, out, inside;
+  std::vector<gmsh::vectorpair> ovv;
+  occ::intersect({{3, cyl}}, {{3, box}}, body, ovv);
+  // Planes y = const split the rim (load strip) and the flat face (support strip).
+  for (const double yc : {s.patch_half_width, s.S - s.support_half_width, s.S + s.support_half_width})
+  {
+    const int q1 = occ::addPoint(0, yc, 0), q2 = occ::addPoint(1.2 * s.R, yc, 0);
+    const int q3 = occ::addPoint(1.2 * s.R, yc, zt), q4 = occ::addPoint(0, yc, zt);
+    const int cut = occ::addPlaneSurface({occ::addCurveLoop(
+      {occ::addLine(q1, q2), occ::addLine(q2, q3), occ::addLine(q3, q4), occ::addLine(q4, q1)})});
+    gmsh::vectorpair piece;
+    occ::intersect({{2, cut}}, body, piece, ovv, -1, true, false);
+    inside.insert(inside.end(), piece.begin(), piece.end());
+  }
+  inside.push_back({2, rectangle_y0(0, s.a, 0, zt)});
+  occ::fragment(body, inside, out, ovv);
+
+  const double eps = 1e-5 * s.R;
+  Recipe       r;
+  r.h_global    = s.h_global;
+  r.surface_tag = [&](const Box& b, const Point& c) {
+    if (b[4] - b[1] < eps && std::abs(b[1]) < eps)
+      return c[0] < s.a ? int(crack_face) : int(ligament);
+    if (b[5] - b[2] < eps && std::abs(b[2]) < eps)
+      return int(symmetry_z);
+    if (b[5] - b[2] < eps)
+      return int(outer_surface);
+    if (b[3] - b[0] < eps && std::abs(b[0]) < eps) // the flat face x = 0
+      return std::abs(c[1] - s.S) < s.support_half_width ? int(support_patch) : int(outer_surface);
+    return c[1] < s.patch_half_width ? int(load_patch) : int(outer_surface);
+  };
+  r.is_front = [&](const Point& m) {
+    return std::abs(m[1]) < eps && std::abs(m[0] - s.a) < eps;
+  };
+  r.refinements.push_back({r.is_front, s.h_front, 0.25 * s.a, 2.0 * s.a});
+  const double hp = std::min(s.patch_half_width, s.support_half_width);
+  r.refinements.push_back({[&](const Point& m) {
+                             const bool apex = std::abs(std::hypot(m[0], m[1]) - s.R) < 1e-6 * s.R &&
+                                               m[1] < s.patch_half_width + eps;
+                             const bool support = std::abs(m[0]) < eps &&
+                                                  std::abs(m[1] - s.S) < s.support_half_width + eps;
+                             return apex || support;
+                           },
+                           0.4 * hp, 0.5 * hp, 0.3 * s.R});
+  const auto counts = tag_mesh_write(r, path);
+
+  MeshInfo info;
+  info.model           = Model::quarter;
+  info.R               = s.R;
+  info.B               = s.B;
+  info.crack_length    = s.a;
+  info.load_half_width = s.patch_half_width;
+  info.h_front         = s.h_front;
+  info.h_global        = s.h_global;
+  info.fronts          = {straight_front(s.a, 0, zt, n_front)};
+  finish(info, path, counts);
+  return info;
+}
+
 } // namespace ccnbd::meshes

@@ -101,3 +101,57 @@ TEST(ValidationMeshes, TadaFactorAndBadInput)
   }
   EXPECT_FALSE(std::filesystem::exists(tmp("bad.msh")));
 }
+
+TEST(ValidationMeshes, ScbHasSupportLoadAndCrackFacesWhereTheyBelong)
+{
+  ScbSpec s;
+  s.h_front       = s.a / 4;
+  s.h_global      = s.R / 3;
+  const auto info = make_scb_mesh(s, tmp("scb.msh"), 5);
+  EXPECT_GT(info.n_tets, 100u);
+  dealii::Triangulation<3> tria;
+  dealii::GridIn<3>        gi;
+  gi.attach_triangulation(tria);
+  std::ifstream in(info.msh_path);
+  gi.read_msh(in);
+  std::set<int> ids;
+  double        crack_area = 0, support_area = 0;
+  for (const auto& cell : tria.active_cell_iterators())
+    for (const auto f : cell->face_indices())
+    {
+      if (!cell->face(f)->at_boundary())
+        continue;
+      const auto id = int(cell->face(f)->boundary_id());
+      const auto c  = cell->face(f)->center();
+      ids.insert(id);
+      if (id == crack_face)
+      {
+        EXPECT_NEAR(c[1], 0.0, 1e-9);
+        EXPECT_LT(c[0], s.a);
+        crack_area += cell->face(f)->measure();
+      }
+      if (id == ligament)
+        EXPECT_GT(c[0], s.a);
+      if (id == support_patch)
+      {
+        EXPECT_NEAR(c[0], 0.0, 1e-9);
+        EXPECT_LT(std::abs(c[1] - s.S), s.support_half_width);
+        support_area += cell->face(f)->measure();
+      }
+      if (id == load_patch)
+      {
+        EXPECT_NEAR(std::hypot(c[0], c[1]), s.R, 0.01 * s.R);
+        EXPECT_LT(c[1], s.patch_half_width);
+      }
+    }
+  EXPECT_EQ(ids, (std::set<int>{outer_surface, load_patch, support_patch, crack_face, ligament,
+                                symmetry_z}));
+  EXPECT_NEAR(crack_area, s.a * 0.5 * s.B, 1e-9 * s.a * s.B);
+  EXPECT_NEAR(support_area, 2 * s.support_half_width * 0.5 * s.B, 1e-9 * s.B * s.B);
+  ASSERT_EQ(info.fronts.size(), 1u);
+  EXPECT_NEAR(info.fronts[0].front()[0], s.a, 1e-15);
+  ScbSpec bad = s;
+  bad.S       = 0.06;
+  EXPECT_THROW(make_scb_mesh(bad, tmp("bad-scb.msh")), ccnbd::InputError);
+  EXPECT_FALSE(std::filesystem::exists(tmp("bad-scb.msh")));
+}

@@ -22,6 +22,7 @@ enum SurfaceTag : int
 {
   outer_surface = 1,  ///< rim and faces, traction-free
   load_patch    = 2,  ///< rim strip under a platen, centred on the load line (x = +-R, y = 0)
+  support_patch = 3, ///< flat face under a support roller (SCB): u_x = 0
   crack_face    = 10, ///< traction-free crack lips: notch plus cracked ligament
   ligament      = 11, ///< uncracked part of the crack plane y = 0 in reduced models: u_y = 0
   symmetry_z    = 12, ///< mid-thickness plane z = 0 in 1/8 models: u_z = 0

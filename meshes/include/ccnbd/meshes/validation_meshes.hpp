@@ -15,6 +15,12 @@
 //                `patch_half_width` at x = +-R; 1/8 model; optional plane strain (u_z = 0 on the
 //                face z = B/2 as well). Small-crack limit K_I -> sigma_t sqrt(pi a),
 //                sigma_t = 2P/(pi D B) (Atkinson et al. 1982).
+//  * scb:        semi-circular bend specimen (Kuruppu et al. 2014, ISRM): half disc x >= 0 of
+//                radius R, thickness B, straight-through notch of length a from the flat face
+//                along y = 0, supports on the flat face at y = +-S (strips of half-width
+//                `support_half_width`, tag support_patch: u_x = 0), load at the apex x = R over a
+//                rim strip of half-width `patch_half_width`; 1/4 model y >= 0, z >= 0.
+//                K_I = Y' P sqrt(pi a) / (2 R B) with Y' of scb_geometry_factor (Kuruppu 2014).
 #pragma once
 
 #include "ccnbd/meshes/mesh_contract.hpp"
@@ -53,6 +59,18 @@ struct BrazilianCrackSpec
   double h_global         = 0.0;   ///< 0: R/5
 };
 
+struct ScbSpec
+{
+  double R                  = 0.05;  ///< radius [m]
+  double B                  = 0.03;  ///< thickness [m]
+  double a                  = 0.015; ///< notch length [m]
+  double S                  = 0.035; ///< half-span of the supports [m]
+  double patch_half_width   = 0.002; ///< load strip half-width at the apex (along y) [m]
+  double support_half_width = 0.002; ///< support strip half-width (along y) [m]
+  double h_front            = 0.0;   ///< 0: a/10
+  double h_global           = 0.0;   ///< 0: R/5
+};
+
 /// Each maker writes `msh_path` (MSH 4.1, ASCII) and sidecar_path(msh_path) (mesh_info.hpp) and
 /// returns the sidecar's content. The front polyline runs over the model's part of the front
 /// (n_front_points points, ordered from the symmetry plane z = 0 or x = 0 outwards).
@@ -66,6 +84,12 @@ MeshInfo make_edge_crack_mesh(const EdgeCrackSpec& spec,
 MeshInfo make_brazilian_crack_mesh(const BrazilianCrackSpec& spec,
                                    const std::string&        msh_path,
                                    int                       n_front_points = 17);
+
+MeshInfo make_scb_mesh(const ScbSpec& spec, const std::string& msh_path, int n_front_points = 17);
+
+/// Y' of the ISRM SCB method (Kuruppu, Obara, Ayatollahi, Chong & Funatsu 2014, Eq. 3):
+/// Y' = -1.297 + 9.516 s - (0.47 + 16.457 s) b + (1.071 + 34.401 s) b^2, s = S/R, b = a/R.
+double scb_geometry_factor(double a_over_R, double S_over_R);
 
 /// Tada's edge-crack factor F(a/W) = 1.12 - 0.231 r + 10.55 r^2 - 21.72 r^3 + 30.39 r^4 (0.5 %
 /// for a/W <= 0.6; Tada, Paris & Irwin 2000, p. 2.11, after Brown & Srawley 1966).
