@@ -7,6 +7,9 @@
 #include "ccnbd/core/output.hpp"
 #include "ccnbd/core/version.hpp"
 #include "ccnbd/dem/run.hpp"
+#include "ccnbd/fem/elasticity.hpp"
+#include "ccnbd/fem/ystar.hpp"
+#include "ccnbd/meshes/ccnbd_mesh.hpp"
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/log.hpp"
 #include "ccnbd/core/numbers.hpp"
@@ -122,6 +125,69 @@ compare::Method dem_gmethod(const std::string& scene_path, const std::string& sp
   return m;
 }
 
+// Our FEM under the straight-through crack assumption (issue 10): Y*(alpha) at the default level,
+// Y*_min (energy-averaged, the definition of STCA calibrations) from the fitted minimum, Eq. 1.
+// Cached by the used parameters, the specimen row and the toolkit version.
+compare::Method fem_stca(const std::string& cache_dir)
+{
+  compare::Method m;
+  m.key    = "fem_stca";
+  m.label  = "our FEM, STCA Y*_min";
+  m.source = "ccnbd ystar at the default level (P2, 1/8 model, Hertz load patch, energy-averaged "
+             "Y* along the front, fitted minimum), then Eq. 1";
+  m.run    = [=](const Specimen& s) {
+    fem::ensure_mpi();
+    ParameterSet       fp = fem::ystar_parameters();
+    ParameterSet       mp = meshes::ccnbd_mesh_parameters();
+    std::ostringstream row;
+    row.precision(17);
+    row << s.R << s.B << s.alpha0 << s.alpha1 << s.Pmax;
+    const std::string key  = fnv1a(fp.to_string() + mp.to_string() + row.str() + version_string());
+    const std::string dir  = cache_dir + "/ystar-" + s.name + "-" + key;
+    const std::string done = dir + "/report-ystar.json";
+    nlohmann::json    j;
+    if (std::filesystem::exists(done))
+    {
+      log::info("report: FEM Y* of " + s.name + " reused from " + dir);
+      j = nlohmann::json::parse(read_text_file(done, "cached FEM result"));
+    }
+    else
+    {
+      log::info("report: FEM Y*(alpha) of " + s.name);
+      const auto r = fem::compute_ystar(s, fp, mp, dir + "/meshes");
+      write_json_summary(dir + "/ystar.json", fem::to_json(r), "ccnbd report");
+      write_file_atomic(dir + "/front_K.csv", fem::front_csv(r));
+      const auto& e = r.minima.at(0);
+      std::vector<std::string> flags;
+      if (!e.interior)
+        flags.push_back("fitted minimum at the edge of the sampled alpha range");
+      for (const auto& p : r.curve)
+        for (const auto& f : p.flags)
+          if (std::abs(p.alpha - e.alpha_m) < 0.05)
+            flags.push_back("alpha " + std::to_string(p.alpha) + ": " + f);
+      j = {{"ymin", e.ymin},
+           {"alpha_m", e.alpha_m},
+           {"definition", e.definition},
+           {"ymin_mid", r.minima.at(1).ymin},
+           {"ymin_meanK", r.minima.at(2).ymin},
+           {"load_patch_half_width_m", r.patch_half_width},
+           {"wall_s", r.wall_s},
+           {"flags", flags}};
+      write_json_summary(done, j, "ccnbd report");
+    }
+    compare::MethodResult res;
+    res.computed = true;
+    res.ystar    = j["ymin"].get<double>();
+    res.kic      = compare::kic_from_ystar(s.Pmax, s.B, s.D(), res.ystar);
+    res.flags    = j["flags"].get<std::vector<std::string>>();
+    j.erase("provenance");
+    res.details = j;
+    res.details["run_dir"] = dir;
+    return res;
+  };
+  return m;
+}
+
 void add_report(CLI::App& app, Common& common)
 {
   struct Options
@@ -173,8 +239,7 @@ void add_report(CLI::App& app, Common& common)
     if (E_ref == refs.end() || nu_ref == refs.end())
       throw InputError(ref_path + ": no quantities 'dem_E_ucs' and 'dem_nu_ucs'");
     std::vector<compare::Method> all = compare::file_ystar_methods(set);
-    all.push_back(pending("fem_stca", "our FEM, STCA Y*_min",
-                          "not available in this build yet (issue 10: ccnbd ystar)"));
+    all.push_back(fem_stca(opt->out + "/cache"));
     all.push_back(pending("fem_curved", "our FEM, DEM critical front",
                           "not available in this build yet (issue 7: curved-front Y*)"));
     all.push_back(pending("fem_isok", "our FEM, iso-K front",
