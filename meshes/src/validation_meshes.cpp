@@ -189,6 +189,45 @@ void finish(MeshInfo& info, const std::string& path, std::pair<std::size_t, std:
   info.n_nodes  = counts.second;
   write_mesh_info(sidecar_path(path), info);
 }
+// The sidecar of a disc-like specimen (radius R, thickness B) with a straight front at x = a over
+// 0 <= z <= B/2; writes it and returns it.
+MeshInfo finish_disc(Model                               model,
+                     double                              R,
+                     double                              B,
+                     double                              a,
+                     double                              load_half_width,
+                     double                              h_front,
+                     double                              h_global,
+                     int                                 n_front,
+                     const std::string&                  path,
+                     std::pair<std::size_t, std::size_t> counts)
+{
+  MeshInfo info;
+  info.model           = model;
+  info.R               = R;
+  info.B               = B;
+  info.crack_length    = a;
+  info.load_half_width = load_half_width;
+  info.h_front         = h_front;
+  info.h_global        = h_global;
+  info.fronts          = {straight_front(a, 0, 0.5 * B, n_front)};
+  finish(info, path, counts);
+  return info;
+}
+
+// The part inside `body` of the plane y = yc (0 <= x <= x1, 0 <= z <= zt): fragmenting with it
+// splits the boundary faces there (a load or support strip).
+gmsh::vectorpair plane_y_inside(double yc, double x1, double zt, const gmsh::vectorpair& body)
+{
+  const int q1 = occ::addPoint(0, yc, 0), q2 = occ::addPoint(x1, yc, 0);
+  const int q3 = occ::addPoint(x1, yc, zt), q4 = occ::addPoint(0, yc, zt);
+  const int cut = occ::addPlaneSurface({occ::addCurveLoop(
+    {occ::addLine(q1, q2), occ::addLine(q2, q3), occ::addLine(q3, q4), occ::addLine(q4, q1)})});
+  gmsh::vectorpair              inside;
+  std::vector<gmsh::vectorpair> ovv;
+  occ::intersect({{2, cut}}, body, inside, ovv, -1, true, false);
+  return inside;
+}
 } // namespace
 
 double tada_edge_crack_factor(double r)
@@ -333,13 +372,8 @@ make_brazilian_crack_mesh(const BrazilianCrackSpec& s0, const std::string& path,
   occ::intersect({{3, cyl}}, {{3, box}}, body, ovv);
   const int crack = rectangle_y0(0, s.a, 0, zt);
   // a plane y = yb splits the rim so that the strip y < yb becomes the load patch
-  const double     yb = s.patch_half_width;
-  const int        q1 = occ::addPoint(0, yb, 0), q2 = occ::addPoint(1.2 * s.R, yb, 0);
-  const int        q3 = occ::addPoint(1.2 * s.R, yb, zt), q4 = occ::addPoint(0, yb, zt);
-  const int        cut = occ::addPlaneSurface({occ::addCurveLoop(
-      {occ::addLine(q1, q2), occ::addLine(q2, q3), occ::addLine(q3, q4), occ::addLine(q4, q1)})});
-  gmsh::vectorpair inside;
-  occ::intersect({{2, cut}}, body, inside, ovv, -1, true, false);
+  const double     yb     = s.patch_half_width;
+  gmsh::vectorpair inside = plane_y_inside(yb, 1.2 * s.R, zt, body);
   inside.push_back({2, crack});
   occ::fragment(body, inside, out, ovv);
 
@@ -369,17 +403,8 @@ make_brazilian_crack_mesh(const BrazilianCrackSpec& s0, const std::string& path,
                            0.3 * s.R});
   const auto counts = tag_mesh_write(r, path);
 
-  MeshInfo info;
-  info.model           = Model::eighth;
-  info.R               = s.R;
-  info.B               = s.B;
-  info.crack_length    = s.a;
-  info.load_half_width = s.patch_half_width;
-  info.h_front         = s.h_front;
-  info.h_global        = s.h_global;
-  info.fronts          = {straight_front(s.a, 0, zt, n_front)};
-  finish(info, path, counts);
-  return info;
+  return finish_disc(Model::eighth, s.R, s.B, s.a, s.patch_half_width, s.h_front, s.h_global,
+                     n_front, path, counts);
 }
 
 double scb_geometry_factor(double b, double s)
@@ -416,12 +441,7 @@ MeshInfo make_scb_mesh(const ScbSpec& s0, const std::string& path, int n_front)
   // Planes y = const split the rim (load strip) and the flat face (support strip).
   for (const double yc : {s.patch_half_width, s.S - s.support_half_width, s.S + s.support_half_width})
   {
-    const int q1 = occ::addPoint(0, yc, 0), q2 = occ::addPoint(1.2 * s.R, yc, 0);
-    const int q3 = occ::addPoint(1.2 * s.R, yc, zt), q4 = occ::addPoint(0, yc, zt);
-    const int cut = occ::addPlaneSurface({occ::addCurveLoop(
-      {occ::addLine(q1, q2), occ::addLine(q2, q3), occ::addLine(q3, q4), occ::addLine(q4, q1)})});
-    gmsh::vectorpair piece;
-    occ::intersect({{2, cut}}, body, piece, ovv, -1, true, false);
+    const auto piece = plane_y_inside(yc, 1.2 * s.R, zt, body);
     inside.insert(inside.end(), piece.begin(), piece.end());
   }
   inside.push_back({2, rectangle_y0(0, s.a, 0, zt)});
@@ -456,17 +476,8 @@ MeshInfo make_scb_mesh(const ScbSpec& s0, const std::string& path, int n_front)
                            0.4 * hp, 0.5 * hp, 0.3 * s.R});
   const auto counts = tag_mesh_write(r, path);
 
-  MeshInfo info;
-  info.model           = Model::quarter;
-  info.R               = s.R;
-  info.B               = s.B;
-  info.crack_length    = s.a;
-  info.load_half_width = s.patch_half_width;
-  info.h_front         = s.h_front;
-  info.h_global        = s.h_global;
-  info.fronts          = {straight_front(s.a, 0, zt, n_front)};
-  finish(info, path, counts);
-  return info;
+  return finish_disc(Model::quarter, s.R, s.B, s.a, s.patch_half_width, s.h_front, s.h_global,
+                     n_front, path, counts);
 }
 
 } // namespace ccnbd::meshes
