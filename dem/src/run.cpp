@@ -85,20 +85,15 @@ std::string g(double v)
   os << std::setprecision(12) << v;
   return os.str();
 }
-} // namespace
-
-std::string particles_vtu(const Simulation& sim)
+// The start of a VTU file of points, each its own VTK_VERTEX cell, up to the point data.
+void vertex_cloud_header(std::ostream& os, const std::vector<Vec3>& points)
 {
-  const ParticleStore& p   = sim.particles();
-  const auto           dmg = sim.damage();
-  const std::size_t    n   = p.size();
-  std::ostringstream   os;
-  os << std::setprecision(9);
+  const std::size_t n = points.size();
   os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\">\n"
         "<UnstructuredGrid><Piece NumberOfPoints=\""
      << n << "\" NumberOfCells=\"" << n << "\">\n<Points><DataArray type=\"Float64\" "
      << "NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (const auto& x : p.pos)
+  for (const auto& x : points)
     os << x.x << ' ' << x.y << ' ' << x.z << '\n';
   os << "</DataArray></Points>\n<Cells><DataArray type=\"Int64\" Name=\"connectivity\" "
         "format=\"ascii\">\n";
@@ -110,7 +105,19 @@ std::string particles_vtu(const Simulation& sim)
   os << "</DataArray><DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
   for (std::size_t i = 0; i < n; ++i)
     os << "1\n";
-  os << "</DataArray></Cells>\n<PointData Scalars=\"radius_m\">\n";
+  os << "</DataArray></Cells>\n";
+}
+} // namespace
+
+std::string particles_vtu(const Simulation& sim)
+{
+  const ParticleStore& p   = sim.particles();
+  const auto           dmg = sim.damage();
+  const std::size_t    n   = p.size();
+  std::ostringstream   os;
+  os << std::setprecision(9);
+  vertex_cloud_header(os, p.pos);
+  os << "<PointData Scalars=\"radius_m\">\n";
   auto scalar = [&](const char* name, auto get)
   {
     os << "<DataArray type=\"Float64\" Name=\"" << name << "\" format=\"ascii\">\n";
@@ -143,23 +150,11 @@ std::string cracks_vtu(const std::vector<AeEvent>& ev)
   const std::size_t  n = ev.size();
   std::ostringstream os;
   os << std::setprecision(9);
-  os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\">\n"
-        "<UnstructuredGrid><Piece NumberOfPoints=\""
-     << n << "\" NumberOfCells=\"" << n << "\">\n<Points><DataArray type=\"Float64\" "
-     << "NumberOfComponents=\"3\" format=\"ascii\">\n";
+  std::vector<Vec3> points;
   for (const auto& e : ev)
-    os << e.position.x << ' ' << e.position.y << ' ' << e.position.z << '\n';
-  os << "</DataArray></Points>\n<Cells><DataArray type=\"Int64\" Name=\"connectivity\" "
-        "format=\"ascii\">\n";
-  for (std::size_t i = 0; i < n; ++i)
-    os << i << '\n';
-  os << "</DataArray><DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  for (std::size_t i = 0; i < n; ++i)
-    os << i + 1 << '\n';
-  os << "</DataArray><DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-  for (std::size_t i = 0; i < n; ++i)
-    os << "1\n";
-  os << "</DataArray></Cells>\n<PointData Scalars=\"mode\">\n";
+    points.push_back(e.position);
+  vertex_cloud_header(os, points);
+  os << "<PointData Scalars=\"mode\">\n";
   os << "<DataArray type=\"Int32\" Name=\"mode\" format=\"ascii\">\n";
   for (const auto& e : ev)
     os << e.mode << '\n';
