@@ -39,6 +39,9 @@ add_subdirectory(dem)
 add_subdirectory(fem)
 add_subdirectory(compare)
 add_subdirectory(cli)
+if(EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench) # benchmarks: built, never run by ctest
+endif()
 
 enable_testing()
 add_subdirectory(tests)

@@ -94,3 +94,9 @@ ccnbd_cli_test(ystar_bad_set RC 2 OUT "--set 'n_alpha': expected key=value"
                CMD ystar --specimens ${data}/dazhou-ccnbd.csv --specimen C-8 --set n_alpha
                    --out ${work}/ystar_bad_set/out)
 ccnbd_cli_test(validate_help RC 0 OUT "penny-shaped crack.*--level" CMD validate --help)
+
+# Each part may keep its CLI tests in tests/cli/<part>.tests.cmake (uses ccnbd_cli_test above).
+file(GLOB cli_test_parts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.tests.cmake)
+foreach(part ${cli_test_parts})
+  include(${part})
+endforeach()
