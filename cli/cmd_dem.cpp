@@ -90,6 +90,8 @@ void add_dem(CLI::App& app, Common& common)
                   << j["energy"]["imbalance_over_E_w_final"].get<double>() * 100 << " % of E_w\n"
                   << "wrote " << ra->out << "/summary.json\n";
       });
+
+  add_subcommands(*dem, "dem", common); // e.g. `dem calibrate` (cmd_dem_*.cpp)
 }
 } // namespace
 

@@ -28,4 +28,23 @@ struct Registrar
 {
   Registrar(const std::string& key, AddCommand add) { registry().emplace(key, std::move(add)); }
 };
+
+/// Sub-commands of one command (e.g. "dem"), ordered by key; the parent's add function calls
+/// add_subcommands(parent_app, "dem", common), so `ccnbd dem calibrate` can live in its own file.
+std::map<std::string, AddCommand>& subregistry(const std::string& parent);
+
+struct SubRegistrar
+{
+  SubRegistrar(const std::string& parent, const std::string& key, AddCommand add)
+  {
+    subregistry(parent).emplace(key, std::move(add));
+  }
+};
+
+/// Adds every sub-command registered under `parent` to `app`.
+inline void add_subcommands(CLI::App& app, const std::string& parent, Common& common)
+{
+  for (auto& [key, add] : subregistry(parent))
+    add(app, common);
+}
 } // namespace ccnbd::cli

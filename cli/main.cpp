@@ -14,6 +14,12 @@ std::map<std::string, AddCommand>& registry()
   static std::map<std::string, AddCommand> r;
   return r;
 }
+
+std::map<std::string, AddCommand>& subregistry(const std::string& parent)
+{
+  static std::map<std::string, std::map<std::string, AddCommand>> r;
+  return r[parent];
+}
 } // namespace ccnbd::cli
 
 int main(int argc, char** argv)
