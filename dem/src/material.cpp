@@ -46,6 +46,12 @@ ParameterSet material_parameters()
                  Range::closed(0.0, 1e12),
                  "Pa",
                  "standard deviation of the bond shear strength (Table 2: +-0)");
+  p.declare_real("bond.friction_angle",
+                 0.0,
+                 Range::closed(0.0, 70.0),
+                 "deg",
+                 "bond friction angle: the shear strength grows by tan(angle) times the bond's "
+                 "compressive normal stress (docs/dem-model.md Eq. 16a; 0: Table 2, no growth)");
   p.declare_real("bond.radius_multiplier",
                  1.0,
                  Range{0.0, 2.0, false, true},
@@ -70,6 +76,7 @@ Material material_from(const ParameterSet& p)
   m.bond_shear_strength      = p.real("bond.shear_strength");
   m.bond_shear_strength_sd   = p.real("bond.shear_strength_sd");
   m.bond_radius_multiplier   = p.real("bond.radius_multiplier");
+  m.bond_friction_angle      = p.real("bond.friction_angle");
   return m;
 }
 

@@ -168,6 +168,10 @@ double deterministic_sum(const std::vector<double>& v, int threads)
   const long          n     = static_cast<long>(v.size());
   const long          nb    = (n + block - 1) / block;
   std::vector<double> partial(nb, 0.0);
+  // Short sums run on one thread (a parallel region costs more than it saves); the blocks and
+  // their order are the same, hence the same bits.
+  if (n < 262144)
+    threads = 1;
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (long b = 0; b < nb; ++b)
   {

@@ -154,22 +154,46 @@ struct Fire
 };
 } // namespace
 
+double band_volume(const Shape& shape, double h)
+{
+  const double R = shape.radius, t = std::clamp(h, 0.0, R);
+  // Circular strip |y| < t of a circle of radius R: 2 (t sqrt(R^2 - t^2) + R^2 asin(t/R)).
+  return 2 * (t * std::sqrt(R * R - t * t) + R * R * std::asin(t / R)) * shape.length;
+}
+
 ParticleStore pack(const Shape& shape, const PackingOptions& opt, PackingStats* stats)
 {
   if (!(opt.radius_min > 0) || opt.radius_max < opt.radius_min)
     throw std::invalid_argument("pack: need 0 < radius_min <= radius_max");
+  const bool multi = opt.band_half_width > 0;
+  if (multi && (!(opt.coarse_radius_min > 0) || opt.coarse_radius_max < opt.coarse_radius_min))
+    throw std::invalid_argument("pack: need 0 < coarse_radius_min <= coarse_radius_max");
+  if (multi && opt.band_half_width >= shape.radius)
+    throw std::invalid_argument("pack: band_half_width must be below the shape radius");
   Random              rng(opt.seed);
   const double        V = shape.volume();
   std::vector<double> radius;
   double              vol = 0;
-  while (vol < opt.solid_fraction * V)
+  // Fine radii for the band (the whole shape when uniform), then coarse radii for the rest.
+  const double V_fine = multi ? band_volume(shape, opt.band_half_width) : V;
+  while (vol < opt.solid_fraction * V_fine)
   {
     const double r = opt.radius_min + (opt.radius_max - opt.radius_min) * rng.uniform();
     radius.push_back(r);
     vol += 4.0 / 3.0 * M_PI * r * r * r;
   }
+  const long n_fine = static_cast<long>(radius.size());
+  if (multi)
+    while (vol < opt.solid_fraction * V)
+    {
+      const double r =
+          opt.coarse_radius_min + (opt.coarse_radius_max - opt.coarse_radius_min) * rng.uniform();
+      radius.push_back(r);
+      vol += 4.0 / 3.0 * M_PI * r * r * r;
+    }
   const long n = static_cast<long>(radius.size());
-  // Random centres inside the shape for radii scaled by s0.
+  // Random centres inside the shape (fine ones in the band, coarse ones outside it) for radii
+  // scaled by s0.
   double            s  = 0.5;
   const Vec3        lo = shape.lo(), hi = shape.hi();
   std::vector<Vec3> pos(n), next(n);
@@ -179,6 +203,8 @@ ParticleStore pack(const Shape& shape, const PackingOptions& opt, PackingStats* 
       const Vec3 p{lo.x + (hi.x - lo.x) * rng.uniform(),
                    lo.y + (hi.y - lo.y) * rng.uniform(),
                    lo.z + (hi.z - lo.z) * rng.uniform()};
+      if (multi && (std::fabs(p.y) < opt.band_half_width) != (i < n_fine))
+        continue;
       const Vec3 q = shape.project(p, s * radius[i]);
       if (q.x == p.x && q.y == p.y && q.z == p.z)
       {
@@ -232,6 +258,7 @@ ParticleStore pack(const Shape& shape, const PackingOptions& opt, PackingStats* 
     stats->max_overlap    = last / opt.radius_min;
     stats->iterations     = it;
     stats->particles      = n;
+    stats->coarse_particles = n - n_fine;
   }
   return p;
 }

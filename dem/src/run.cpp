@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -43,7 +44,7 @@ void write_checkpoint(const std::string&         path,
   write_file_atomic(path,
                     [&](std::ostream& os)
                     {
-                      io::put_header(os, "ccnbd-dem-run", 1);
+                      io::put_header(os, "ccnbd-dem-run", 2);
                       io::put_pod(os, hash);
                       sim.save(os);
                       io::put_vec(os, samples);
@@ -60,7 +61,7 @@ void read_checkpoint(const std::string&   path,
     throw InputError("--resume: cannot open checkpoint '" + path + "'");
   try
   {
-    io::get_header(is, "ccnbd-dem-run", 1);
+    io::get_header(is, "ccnbd-dem-run", 2);
     std::uint64_t h = 0;
     io::get_pod(is, h);
     if (h != hash)
@@ -77,6 +78,54 @@ void read_checkpoint(const std::string&   path,
   {
     throw InputError("--resume: '" + path + "': " + e.what());
   }
+}
+
+// Strain gauges on a UCS cylinder (axis x, docs/dem-model.md Sect. 9). Lateral strain: the mean
+// radial displacement over the mean radius of the mantle particles (radial distance
+// > R - 2 r_max) in the middle half |x| < L/4 (extension positive). Axial strain: the mean x
+// displacement of the particles in the slab L/8 < x < 3L/8 minus that of the slab
+// -3L/8 < x < -L/8, over the distance of the slabs' centroids (shortening positive), away from
+// the platens' contact layers.
+void ucs_gauges(const ParticleStore& p, double R, double L, double r_max, Sample& s)
+{
+  double du = 0, r0 = 0, ux[2] = {0, 0}, x0[2] = {0, 0};
+  long   nx[2] = {0, 0};
+  for (std::size_t i = 0; i < p.size(); ++i)
+  {
+    const Vec3&  a  = p.pos0[i];
+    const double ra = std::hypot(a.y, a.z);
+    if (std::fabs(a.x) > 0.125 * L && std::fabs(a.x) < 0.375 * L)
+    {
+      const int side = a.x > 0;
+      ux[side] += p.pos[i].x - a.x;
+      x0[side] += a.x;
+      ++nx[side];
+    }
+    if (ra < R - 2 * r_max || std::fabs(a.x) > 0.25 * L)
+      continue;
+    du += std::hypot(p.pos[i].y, p.pos[i].z) - ra;
+    r0 += ra;
+  }
+  s.lateral_strain = r0 > 0 ? du / r0 : 0.0;
+  if (nx[0] > 0 && nx[1] > 0)
+    s.gauge_strain =
+        -(ux[1] / nx[1] - ux[0] / nx[0]) / (x0[1] / nx[1] - x0[0] / nx[0]);
+}
+
+// Least-squares slope of y over x.
+double slope(const std::vector<double>& x, const std::vector<double>& y)
+{
+  const double n = static_cast<double>(x.size());
+  double       sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t k = 0; k < x.size(); ++k)
+  {
+    sx += x[k];
+    sy += y[k];
+    sxx += x[k] * x[k];
+    sxy += x[k] * y[k];
+  }
+  const double den = n * sxx - sx * sx;
+  return den != 0 ? (n * sxy - sx * sy) / den : 0.0;
 }
 
 std::string g(double v)
@@ -216,10 +265,13 @@ RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
     s.force_right  = sim.platen_force_right();
     s.books        = sim.books();
     s.broken       = sim.broken_bonds();
+    if (scene.shape == "ucs")
+      ucs_gauges(sim.particles(), scene.R, scene.L, scene.material.radius_max, s);
     samples.push_back(s);
     peak = std::max(peak, s.force);
   };
-  const auto t_loop = std::chrono::steady_clock::now();
+  const auto         t_loop = std::chrono::steady_clock::now();
+  const std::clock_t c_loop = std::clock(); // CPU time of all threads (shared machines)
   while (sim.steps() < max_steps)
   {
     sim.step();
@@ -241,6 +293,7 @@ RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
     record();
   const double loop_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_loop).count();
+  const double loop_cpu_s = static_cast<double>(std::clock() - c_loop) / CLOCKS_PER_SEC;
   write_checkpoint((ckdir / checkpoint_name(sim.steps())).string(), hash, sim, samples);
 
   // Results.
@@ -249,10 +302,12 @@ RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
                     [&](std::ostream& os)
                     {
                       os << std::setprecision(12)
-                         << "step,time_s,displacement_m,force_N,force_left_N,force_right_N\n";
+                         << "step,time_s,displacement_m,force_N,force_left_N,force_right_N,lateral_strain,"
+              "axial_gauge_strain\n";
                       for (const auto& s : samples)
                         os << s.step << ',' << s.time << ',' << s.displacement << ',' << s.force
-                           << ',' << s.force_left << ',' << s.force_right << '\n';
+                           << ',' << s.force_left << ',' << s.force_right << ','
+                           << s.lateral_strain << ',' << s.gauge_strain << '\n';
                     });
   write_file_atomic(
       (out / "energy.csv").string(),
@@ -290,14 +345,44 @@ RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
     if (samples[k].force > samples[ipk].force)
       ipk = k;
   const Sample& pk      = samples[ipk];
-  const double  band    = 3 * scene.material.radius_max;
-  long          at_peak = 0, in_band = 0;
+  // The ligament band: |y| <= 3 r_max about the crack plane y = 0 (docs/dem-model.md Sect. 9);
+  // "near the platens": bond midpoint within 4 r_max of a platen's starting plane (crushing).
+  const double band    = 3 * scene.material.radius_max;
+  const double x_left0 = sp.platens.x_left, x_right0 = sp.platens.x_right;
+  long         at_peak = 0, in_band = 0, near_platens = 0;
   for (const auto& e : events)
     if (e.step <= pk.step)
     {
       ++at_peak;
       in_band += std::fabs(e.position.y) <= band;
+      near_platens += std::min(e.position.x - x_left0, x_right0 - e.position.x) <=
+                      4 * scene.material.radius_max;
     }
+  // UCS: Young's modulus from the pre-peak slope of axial stress (force over the cylinder's
+  // cross-section) over the gauge axial strain, and Poisson's ratio from the slope of lateral
+  // over gauge axial strain, both fitted between 10 % and 50 % of the peak before the peak; the
+  // modulus from the platen approach over the length (end effects included) is reported too
+  // (docs/dem-model.md Sect. 9).
+  double youngs = 0, poisson = 0, youngs_platen = 0;
+  if (scene.shape == "ucs")
+  {
+    std::vector<double> ea, ep, sa, el;
+    const double        area = M_PI * scene.R * scene.R;
+    for (std::size_t k = 0; k <= ipk; ++k)
+      if (samples[k].force >= 0.1 * pk.force && samples[k].force <= 0.5 * pk.force)
+      {
+        ea.push_back(samples[k].gauge_strain);
+        ep.push_back(samples[k].displacement / scene.L);
+        sa.push_back(samples[k].force / area);
+        el.push_back(samples[k].lateral_strain);
+      }
+    if (ea.size() >= 3)
+    {
+      youngs        = slope(ea, sa);
+      poisson       = slope(ea, el);
+      youngs_platen = slope(ep, sa);
+    }
+  }
   const EnergyBooks& fb    = samples.back().books;
   double             worst = 0;
   for (const auto& s : samples)
@@ -407,7 +492,15 @@ RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
                                  {"relaxation_iterations", sp.packing.iterations},
                                  {"removed_in_kerf", sp.removed_kerf},
                                  {"removed_for_flats", sp.removed_flats},
-                                 {"removed_loose", sp.removed_loose}};
+                                 {"removed_loose", sp.removed_loose},
+                                 {"unbreakable_bonds", sp.unbreakable_bonds}};
+  if (scene.shape == "ucs")
+  {
+    j["youngs_modulus_Pa"]        = youngs;
+    j["poisson_ratio"]            = poisson;
+    j["youngs_modulus_platen_Pa"] = youngs_platen;
+    j["peak_stress_Pa"]    = pk.force / (M_PI * scene.R * scene.R);
+  }
   j["energy"]                 = {
                       {"E_w_J", fb.work},
                       {"E_c_J", fb.contact},
@@ -422,7 +515,9 @@ RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
   j["ae"]        = {{"events", events.size()},
                     {"events_up_to_peak", at_peak},
                     {"band_half_width_m", band},
-                    {"fraction_in_band_at_peak", at_peak ? static_cast<double>(in_band) / at_peak : 0.0}};
+                    {"fraction_in_band_at_peak", at_peak ? static_cast<double>(in_band) / at_peak : 0.0},
+                    {"fraction_near_platens_at_peak",
+                     at_peak ? static_cast<double>(near_platens) / at_peak : 0.0}};
   j["snapshots"] = snaps;
   j["wall_seconds"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
@@ -430,6 +525,9 @@ RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
   j["loop_seconds"]  = loop_s;
   j["particle_steps_per_second"] =
       loop_s > 0 ? static_cast<double>(run_steps) * sim.particles().size() / loop_s : 0.0;
+  j["loop_cpu_seconds"] = loop_cpu_s; // all threads together
+  j["particle_steps_per_cpu_second"] =
+      loop_cpu_s > 0 ? static_cast<double>(run_steps) * sim.particles().size() / loop_cpu_s : 0.0;
   write_json_summary((out / "summary.json").string(), j, opt.command_line);
   RunResult r;
   r.samples = std::move(samples);

@@ -4,8 +4,10 @@
 #include "ccnbd/core/log.hpp"
 #include "ccnbd/core/specimen.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 namespace ccnbd::dem
@@ -53,6 +55,23 @@ ParameterSet scene_parameters()
                  "relaxation stops when the largest overlap is below tolerance * radius_min");
   p.declare_integer(
       "packing.max_iterations", 20000, Range::closed(1, 1e9), "most relaxation iterations");
+  p.declare_real("packing.band_half_width",
+                 0.0,
+                 Range::closed(0.0, 1.0),
+                 "m",
+                 "multi-resolution packing: particle.radius_min/max only where |y| < this "
+                 "half-width (the ligament band about the crack plane), packing.coarse_radius_min/"
+                 "max elsewhere; 0: uniform packing (docs/dem-calibration.md)");
+  p.declare_real("packing.coarse_radius_min",
+                 0.0,
+                 Range::closed(0.0, 1.0),
+                 "m",
+                 "smallest radius outside the band (needed when band_half_width > 0)");
+  p.declare_real("packing.coarse_radius_max",
+                 0.0,
+                 Range::closed(0.0, 1.0),
+                 "m",
+                 "largest radius outside the band (>= coarse_radius_min)");
   p.declare_real("packing.bond_gap",
                  0.05,
                  Range::closed(0.0, 1.0),
@@ -82,6 +101,12 @@ ParameterSet scene_parameters()
                  Range::closed(0.0, 1.0),
                  "m",
                  "width of the loading flats cut on the disc at x = +-R (0: none)");
+  p.declare_real("platen.unbreakable_depth",
+                 0.0,
+                 Range::closed(0.0, 1.0),
+                 "m",
+                 "bonds whose midpoint lies within this distance of a platen's starting plane "
+                 "do not break (the confined contact zone, docs/dem-model.md Sect. 6; 0: none)");
   p.declare_real("time.safety_factor",
                  0.5,
                  Range{0.0, 5.0, false, true},
@@ -119,6 +144,56 @@ std::string num(double v)
   std::ostringstream os;
   os << v;
   return os.str();
+}
+
+std::uint64_t spread_bits(std::uint64_t v) // 21 bits -> every third bit of 63
+{
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
+}
+
+// Particles in Morton (Z-curve) order of cells of size 2 r_max, ids renumbered 0..n-1 in that
+// order: neighbours are close in memory, so the bond and contact loops stay in cache
+// (docs/dem-model.md Sect. 2). Ties (same cell) keep the packing order.
+ParticleStore spatial_order(const ParticleStore& p, double cell)
+{
+  const std::size_t n = p.size();
+  Vec3              lo = p.pos[0];
+  for (const auto& x : p.pos)
+    lo = {std::fmin(lo.x, x.x), std::fmin(lo.y, x.y), std::fmin(lo.z, x.z)};
+  std::vector<std::pair<std::uint64_t, std::size_t>> key(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const Vec3 r = (1.0 / cell) * (p.pos[i] - lo);
+    key[i]       = {spread_bits(static_cast<std::uint64_t>(r.x)) |
+                  spread_bits(static_cast<std::uint64_t>(r.y)) << 1 |
+                  spread_bits(static_cast<std::uint64_t>(r.z)) << 2,
+                    i};
+  }
+  std::sort(key.begin(), key.end());
+  ParticleStore q;
+  q.resize(n);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const std::size_t i = key[k].second;
+    q.id[k]             = static_cast<std::int64_t>(k);
+    q.radius[k]         = p.radius[i];
+    q.mass[k]           = p.mass[i];
+    q.inertia[k]        = p.inertia[i];
+    q.pos[k]            = p.pos[i];
+    q.pos0[k]           = p.pos0[i];
+    q.vel[k]            = p.vel[i];
+    q.omega[k]          = p.omega[i];
+    q.force[k]          = p.force[i];
+    q.torque[k]         = p.torque[i];
+    q.fixed[k]          = p.fixed[i];
+  }
+  return q;
 }
 } // namespace
 
@@ -163,6 +238,23 @@ Scene read_scene(const std::string& path)
     throw InputError(path + ": keys 'scene.radius'/'scene.thickness' must be 0 for shape ccnbd "
                             "(the notch is given by the specimen file)");
   s.L = s.B;
+  if (p.real("packing.band_half_width") > 0)
+  {
+    const double cmin = p.real("packing.coarse_radius_min"), cmax = p.real("packing.coarse_radius_max");
+    if (!(cmin > 0) || cmax < cmin)
+      throw InputError(path + ": keys 'packing.coarse_radius_min'/'packing.coarse_radius_max': values " +
+                       num(cmin) + ", " + num(cmax) +
+                       " m (valid: 0 < coarse_radius_min <= coarse_radius_max when "
+                       "packing.band_half_width > 0)");
+    if (p.real("packing.band_half_width") >= s.R)
+      throw InputError(path + ": key 'packing.band_half_width': value " +
+                       num(p.real("packing.band_half_width")) + " m (valid range (0, " + num(s.R) +
+                       ") m: inside the specimen radius)");
+    if (cmax * 6 > std::min(s.R, s.B))
+      throw InputError(path + ": key 'packing.coarse_radius_max': value " + num(cmax) +
+                       " m is too large for the specimen (valid range (0, " +
+                       num(std::min(s.R, s.B) / 6) + "] m)");
+  }
   if (s.material.radius_max * 6 > std::min(s.R, s.B))
     throw InputError(path + ": key 'particle.radius_max': value " + num(s.material.radius_max) +
                      " m is too large for the specimen (valid range (0, " +
@@ -189,6 +281,9 @@ Specimen3D build_specimen(const Scene& scene, int threads)
   po.max_iterations = p.integer("packing.max_iterations");
   po.seed           = static_cast<std::uint64_t>(p.integer("scene.seed"));
   po.threads        = threads;
+  po.band_half_width   = p.real("packing.band_half_width");
+  po.coarse_radius_min = p.real("packing.coarse_radius_min");
+  po.coarse_radius_max = p.real("packing.coarse_radius_max");
   ParticleStore all = pack(shape, po, &out.packing);
   if (out.packing.max_overlap > 10 * po.tolerance)
     log::warning("dem packing: relaxation left overlaps up to " + num(out.packing.max_overlap) +
@@ -232,8 +327,32 @@ Specimen3D build_specimen(const Scene& scene, int threads)
     bonded[b0.i[k]] = bonded[b0.j[k]] = 1;
   for (auto v : bonded)
     out.removed_loose += !v;
-  out.particles = select(cut, bonded);
+  out.particles = spatial_order(select(cut, bonded), 2 * m.radius_max);
   out.bonds     = make_bonds(out.particles, bo);
+  // Bond friction angle (Eq. 16a), the same for every bond.
+  out.bonds.tan_phi.assign(out.bonds.size(), std::tan(m.bond_friction_angle * M_PI / 180.0));
+  // Confined contact zones: bonds near the platens' starting planes keep their strength
+  // infinite (docs/dem-model.md Sect. 6).
+  const double depth = p.real("platen.unbreakable_depth");
+  if (depth > 0)
+  {
+    double xl = 1e300, xr = -1e300;
+    for (std::size_t i = 0; i < out.particles.size(); ++i)
+    {
+      xl = std::min(xl, out.particles.pos[i].x - out.particles.radius[i]);
+      xr = std::max(xr, out.particles.pos[i].x + out.particles.radius[i]);
+    }
+    for (std::size_t k = 0; k < out.bonds.size(); ++k)
+    {
+      const double xm =
+          0.5 * (out.particles.pos[out.bonds.i[k]].x + out.particles.pos[out.bonds.j[k]].x);
+      if (xm - xl < depth || xr - xm < depth)
+      {
+        out.bonds.sigma_c[k] = out.bonds.tau_c[k] = std::numeric_limits<double>::infinity();
+        ++out.unbreakable_bonds;
+      }
+    }
+  }
   double vol = 0, xl = 1e300, xr = -1e300, rmin = 1e300;
   for (std::size_t i = 0; i < out.particles.size(); ++i)
   {

@@ -69,7 +69,7 @@ Simulation::Simulation(ParticleStore     particles,
   for (std::size_t k = 0; k < b_.size(); ++k)
     if (b_.intact[k])
       e0 += ParallelBondLaw::energy(
-          {b_.radius[k], b_.length0[k], b_.kn[k], b_.ks[k], b_.sigma_c[k], b_.tau_c[k]},
+          {b_.radius[k], b_.length0[k], b_.kn[k], b_.ks[k], b_.sigma_c[k], b_.tau_c[k], b_.tan_phi[k]},
           {b_.fn[k], b_.fs[k], b_.mt[k], b_.mb[k]});
   books_.initial = e0;
   for (std::size_t k = 0; k < b_.size(); ++k)
@@ -133,9 +133,23 @@ void Simulation::build_bond_adjacency()
     badj_[fill[b_.j[k]]++] = 2 * static_cast<std::int64_t>(k) + 1;
   }
   const std::size_t nbond = b_.size();
-  bf_.assign(nbond, {});
-  bmi_.assign(nbond, {});
-  bmj_.assign(nbond, {});
+  b_.tan_phi.resize(nbond, 0.0); // bond stores made without a friction angle
+  // Strain energy of a typical bond at its tensile strength (the first breakable bond; 1e-9 J
+  // without bonds), the scale of the "energy from nowhere" check.
+  e_bond_ = 1e-9;
+  for (std::size_t k = 0; k < nbond; ++k)
+    if (std::isfinite(b_.sigma_c[k]))
+    {
+      const BondProperties q{
+          b_.radius[k], b_.length0[k], b_.kn[k], b_.ks[k], b_.sigma_c[k], b_.tau_c[k]};
+      e_bond_ = 0.5 * q.sigma_c * q.sigma_c * q.area() / (q.kn);
+      break;
+    }
+  bout_.assign(nbond, {});
+  bc_.resize(nbond);
+  for (std::size_t k = 0; k < nbond; ++k)
+    bc_[k] = BondConstants::of(
+        {b_.radius[k], b_.length0[k], b_.kn[k], b_.ks[k], b_.sigma_c[k], b_.tau_c[k], b_.tan_phi[k]});
   be_.assign(nbond, 0);
   bbreak_.assign(nbond, 0);
   bmode_.assign(nbond, 0);
@@ -172,14 +186,22 @@ void Simulation::rebuild_contacts()
   c_ = std::move(next);
   build_contact_adjacency();
   pos_at_build_ = p_.pos;
+  moved2_       = 0;
 }
 
+// Only pairs without an intact bond can touch as contacts (Sect. 3): the contact loop and the
+// gather see those alone (a pair whose bond breaks joins them at once, handle_breaks()). The
+// order of the non-zero terms in each particle's sum is the same as over all pairs.
 void Simulation::build_contact_adjacency()
 {
   const std::size_t m = c_.size();
   const std::size_t n = p_.size();
-  cadj_start_.assign(n + 1, 0);
+  cact_.clear();
   for (std::size_t k = 0; k < m; ++k)
+    if (c_.bond[k] < 0 || !b_.intact[c_.bond[k]])
+      cact_.push_back(static_cast<std::int32_t>(k));
+  cadj_start_.assign(n + 1, 0);
+  for (const std::int32_t k : cact_)
   {
     ++cadj_start_[c_.i[k] + 1];
     ++cadj_start_[c_.j[k] + 1];
@@ -188,14 +210,12 @@ void Simulation::build_contact_adjacency()
     cadj_start_[i + 1] += cadj_start_[i];
   cadj_.resize(cadj_start_[n]);
   std::vector<std::int64_t> fill(cadj_start_.begin(), cadj_start_.end() - 1);
-  for (std::size_t k = 0; k < m; ++k)
+  for (const std::int32_t k : cact_)
   {
     cadj_[fill[c_.i[k]]++] = 2 * static_cast<std::int64_t>(k);
     cadj_[fill[c_.j[k]]++] = 2 * static_cast<std::int64_t>(k) + 1;
   }
-  cf_.assign(m, {});
-  cmi_.assign(m, {});
-  cmj_.assign(m, {});
+  cout_.assign(m, {});
   ce_.assign(m, 0);
   cslip_.assign(m, 0);
 }
@@ -219,17 +239,13 @@ void Simulation::compute_bonds()
                                         p_.omega[i],
                                         p_.omega[j],
                                         dt);
-    const BondProperties q{
-        b_.radius[k], b_.length0[k], b_.kn[k], b_.ks[k], b_.sigma_c[k], b_.tau_c[k]};
     BondForces      s{b_.fn[k], b_.fs[k], b_.mt[k], b_.mb[k]};
-    const PairForce f = ParallelBondLaw::compute(kin, q, s);
+    const PairForce f = ParallelBondLaw::compute_fast(kin, bc_[k], s);
     b_.fn[k]          = s.fn;
     b_.fs[k]          = s.fs;
     b_.mt[k]          = s.mt;
     b_.mb[k]          = s.mb;
-    bf_[k]            = f.f_j;
-    bmi_[k]           = f.m_i;
-    bmj_[k]           = f.m_j;
+    bout_[k]          = {f.f_j, f.m_i, f.m_j};
     be_[k]            = f.energy;
     bbreak_[k]        = f.breaking;
     bmode_[k]         = f.mode;
@@ -241,6 +257,7 @@ void Simulation::compute_bonds()
 // energy that the new frictional contact of the pair starts with (docs/dem-model.md Sect. 5).
 void Simulation::handle_breaks()
 {
+  bool any = false;
   for (std::size_t k = 0; k < b_.size(); ++k)
   {
     if (!b_.intact[k] || bbreak_[k] < 1.0)
@@ -265,34 +282,39 @@ void Simulation::handle_breaks()
     // the step; the last half step of this bond's force is never applied, so its strain energy
     // is booked less that half-step work (docs/dem-model.md Eq. 26).
     const double dt = opt_.dt;
-    const double w  = dt * (dot(bf_[k], p_.vel[j] - p_.vel[i]) + dot(bmj_[k], p_.omega[j]) +
-                           dot(bmi_[k], p_.omega[i]));
+    const PairOut& o = bout_[k];
+    const double   w = dt * (dot(o.f, p_.vel[j] - p_.vel[i]) + dot(o.mj, p_.omega[j]) +
+                           dot(o.mi, p_.omega[i]));
     books_.broken += be_[k] + 0.5 * w - created;
     b_.intact[k] = 0;
     b_.fn[k]     = 0;
     b_.fs[k]     = {};
     b_.mt[k]     = 0;
     b_.mb[k]     = {};
-    bf_[k] = bmi_[k] = bmj_[k] = {};
-    be_[k]                     = 0;
+    bout_[k] = {};
+    be_[k]   = 0;
     ++n_broken_;
+    any = true;
   }
+  if (any)
+    build_contact_adjacency(); // the pairs of the broken bonds become contacts now
 }
 
 void Simulation::compute_contacts()
 {
-  const long   m  = static_cast<long>(c_.size());
+  const long   m  = static_cast<long>(cact_.size());
   const double dt = opt_.dt;
 #pragma omp parallel for schedule(static) num_threads(opt_.threads)
-  for (long k = 0; k < m; ++k)
+  for (long a = 0; a < m; ++a)
   {
+    const std::int32_t k = cact_[a];
     const std::int32_t i = c_.i[k], j = c_.j[k];
     const double       rr = p_.radius[i] + p_.radius[j];
-    if ((c_.bond[k] >= 0 && b_.intact[c_.bond[k]]) || norm2(p_.pos[j] - p_.pos[i]) >= rr * rr)
+    if (norm2(p_.pos[j] - p_.pos[i]) >= rr * rr)
     {
       c_.fs[k]       = {};
       c_.touching[k] = 0;
-      cf_[k] = cmi_[k] = cmj_[k] = {};
+      cout_[k]       = {};
       ce_[k] = cslip_[k] = 0;
       continue;
     }
@@ -307,9 +329,7 @@ void Simulation::compute_contacts()
                                         dt);
     const PairForce f   = contact_.compute(kin, p_.radius[i], p_.radius[j], c_.fs[k]);
     c_.touching[k]      = 1;
-    cf_[k]              = f.f_j;
-    cmi_[k]             = f.m_i;
-    cmj_[k]             = f.m_j;
+    cout_[k]            = {f.f_j, f.m_i, f.m_j};
     ce_[k]              = f.energy;
     cslip_[k]           = f.slip;
   }
@@ -372,30 +392,30 @@ void Simulation::gather_forces()
     Vec3 F = platens_.enabled ? pf_[i] : Vec3{}, M = platens_.enabled ? pm_[i] : Vec3{};
     for (std::int64_t e = badj_start_[i]; e < badj_start_[i + 1]; ++e)
     {
-      const std::int64_t k = badj_[e] >> 1;
+      const PairOut& o = bout_[badj_[e] >> 1];
       if (badj_[e] & 1)
       {
-        F += bf_[k];
-        M += bmj_[k];
+        F += o.f;
+        M += o.mj;
       }
       else
       {
-        F -= bf_[k];
-        M += bmi_[k];
+        F -= o.f;
+        M += o.mi;
       }
     }
     for (std::int64_t e = cadj_start_[i]; e < cadj_start_[i + 1]; ++e)
     {
-      const std::int64_t k = cadj_[e] >> 1;
+      const PairOut& o = cout_[cadj_[e] >> 1];
       if (cadj_[e] & 1)
       {
-        F += cf_[k];
-        M += cmj_[k];
+        F += o.f;
+        M += o.mj;
       }
       else
       {
-        F -= cf_[k];
-        M += cmi_[k];
+        F -= o.f;
+        M += o.mi;
       }
     }
     p_.force[i]  = F;
@@ -411,7 +431,9 @@ void Simulation::integrate()
   const long   n  = static_cast<long>(p_.size());
   const double dt = opt_.dt, a = opt_.damping;
   long         escaped = n;
-#pragma omp parallel for schedule(static) num_threads(opt_.threads) reduction(min : escaped)
+  double       moved   = 0;
+#pragma omp parallel for schedule(static) num_threads(opt_.threads) reduction(min : escaped) \
+    reduction(max : moved)
   for (long i = 0; i < n; ++i)
   {
     const Vec3   v = p_.vel[i], w = p_.omega[i];
@@ -442,10 +464,12 @@ void Simulation::integrate()
       p_.pos[i] += dt * vn;
     }
     const Vec3& x = p_.pos[i];
+    moved         = std::max(moved, norm2(x - pos_at_build_[i]));
     if (!(x.x > box_lo_.x && x.x < box_hi_.x && x.y > box_lo_.y && x.y < box_hi_.y &&
           x.z > box_lo_.z && x.z < box_hi_.z))
       escaped = std::min(escaped, i);
   }
+  moved2_ = moved;
   if (escaped < n)
   {
     const Vec3& x = p_.pos[escaped];
@@ -498,13 +522,7 @@ void Simulation::update_books_and_check()
   const double scale  = std::fabs(books_.work) + books_.initial + books_.contact + books_.bond +
                        books_.kinetic + books_.friction + std::fabs(books_.damping) +
                        std::fabs(books_.broken);
-  double e_bond = 1e-9;
-  if (b_.size())
-  {
-    const BondProperties q{
-        b_.radius[0], b_.length0[0], b_.kn[0], b_.ks[0], b_.sigma_c[0], b_.tau_c[0]};
-    e_bond = 0.5 * q.sigma_c * q.sigma_c * q.area() / (q.kn);
-  }
+  const double e_bond = e_bond_;
   if (excess > 0.1 * scale && excess > 10 * e_bond)
     throw SimulationError("dem: energy grows without work at step " + std::to_string(step_) +
                           " (internal energy exceeds the work done by " + fmt(excess) + " J of " +
@@ -519,13 +537,9 @@ void Simulation::update_books_and_check()
 
 void Simulation::step()
 {
-  const long   n     = static_cast<long>(p_.size());
-  const double half2 = 0.25 * opt_.skin * opt_.skin;
-  double       moved = 0;
-#pragma omp parallel for schedule(static) num_threads(opt_.threads) reduction(max : moved)
-  for (long i = 0; i < n; ++i)
-    moved = std::max(moved, norm2(p_.pos[i] - pos_at_build_[i]));
-  if (moved > half2)
+  // Verlet list: rebuilt when a particle has moved more than skin/2 since it was built (the
+  // largest move is found in integrate()).
+  if (moved2_ > 0.25 * opt_.skin * opt_.skin)
     rebuild_contacts();
   compute_bonds();
   handle_breaks();

@@ -2,6 +2,8 @@
 #include "ccnbd/dem/checkpoint_io.hpp"
 #include "ccnbd/dem/simulation.hpp"
 
+#include <algorithm>
+
 namespace ccnbd::dem
 {
 std::vector<double> Simulation::damage() const
@@ -20,7 +22,7 @@ std::vector<double> Simulation::damage() const
 
 void Simulation::save(std::ostream& os) const
 {
-  io::put_header(os, "ccnbd-dem-state", 1);
+  io::put_header(os, "ccnbd-dem-state", 2);
   io::put(os,
           p_.id,
           p_.radius,
@@ -42,6 +44,7 @@ void Simulation::save(std::ostream& os) const
           b_.ks,
           b_.sigma_c,
           b_.tau_c,
+          b_.tan_phi,
           b_.fn,
           b_.fs,
           b_.mt,
@@ -74,7 +77,7 @@ void Simulation::save(std::ostream& os) const
 
 void Simulation::load(std::istream& is)
 {
-  io::get_header(is, "ccnbd-dem-state", 1);
+  io::get_header(is, "ccnbd-dem-state", 2);
   io::get(is,
           p_.id,
           p_.radius,
@@ -97,6 +100,7 @@ void Simulation::load(std::istream& is)
           b_.ks,
           b_.sigma_c,
           b_.tau_c,
+          b_.tan_phi,
           b_.fn,
           b_.fs,
           b_.mt,
@@ -135,5 +139,8 @@ void Simulation::load(std::istream& is)
   c_            = std::move(c);
   pos_at_build_ = std::move(pab);
   build_contact_adjacency();
+  moved2_ = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    moved2_ = std::max(moved2_, norm2(p_.pos[i] - pos_at_build_[i]));
 }
 } // namespace ccnbd::dem

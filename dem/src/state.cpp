@@ -47,6 +47,7 @@ void BondStore::resize(std::size_t n)
   ks.resize(n);
   sigma_c.resize(n);
   tau_c.resize(n);
+  tan_phi.resize(n, 0.0);
   fn.resize(n);
   fs.resize(n);
   mt.resize(n);

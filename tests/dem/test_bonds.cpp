@@ -19,7 +19,7 @@ struct Pair
   BondProperties q;
 };
 
-Simulation make_pair(const Vec3& v1, const Vec3& w0, const Vec3& w1)
+Simulation make_pair(const Vec3& v1, const Vec3& w0, const Vec3& w1, double tan_phi = 0)
 {
   ParticleStore p;
   p.add(0, {0, 0, 0}, r, 3131);
@@ -39,6 +39,7 @@ Simulation make_pair(const Vec3& v1, const Vec3& w0, const Vec3& w1)
   b.ks[0]      = q.ks;
   b.sigma_c[0] = q.sigma_c;
   b.tau_c[0]   = q.tau_c;
+  b.tan_phi[0] = tan_phi;
   SimulationOptions o;
   o.dt   = 1e-8;
   o.skin = 0.1 * r;
@@ -102,6 +103,28 @@ TEST(DemBond, ShearElasticAndBreakAtShearStrength)
   EXPECT_NEAR(fmax, F_c, 2e-3 * F_c);
 }
 
+// Eq. 16a: under compression the shear strength grows by tan(phi) times the normal stress. The
+// pair is sheared and compressed at once; it breaks in shear when |F_s|/A reaches
+// tau_c + (-F_n/A) tan(phi), well above the strength without friction angle.
+TEST(DemBond, FrictionAngleRaisesTheShearStrengthUnderCompression)
+{
+  const double tan_phi = std::tan(30.0 * M_PI / 180.0);
+  Simulation   s       = make_pair({-0.05, 0.2, 0}, {}, {}, tan_phi);
+  double       fs = 0, fn = 0;
+  while (s.broken_bonds() == 0 && s.steps() < 80000)
+  {
+    fs = norm(s.bonds().fs[0]);
+    fn = s.bonds().fn[0];
+    s.step();
+  }
+  ASSERT_EQ(s.events().size(), 1u);
+  EXPECT_EQ(s.events()[0].mode, 2);
+  const double A = q0.area(), strength = tau_c + (-fn / A) * tan_phi;
+  EXPECT_LT(fn, 0);
+  EXPECT_NEAR(fs / A, strength, 2e-3 * strength); // the last intact step is just below it
+  EXPECT_GT(fs, 1.4 * tau_c * A);                 // no friction angle: tau_c A
+}
+
 TEST(DemBond, BendingElasticAndBreakAtBendingMoment)
 {
   // Opposite spins about z: pure bending (no shear at the contact point).
@@ -138,4 +161,47 @@ TEST(DemBond, BrokenBondBecomesFrictionalContact)
     s.step();
   EXPECT_GT(s.particles().force[1].x, 0); // pushed back: compressive contact
   EXPECT_GT(s.books().contact, 0);
+}
+
+// The time loop's fast path (precomputed constants and reciprocals) equals the reference law
+// to rounding, over random kinematics and bond states, including the break index and mode.
+TEST(DemBond, FastPathEqualsReferenceLaw)
+{
+  std::uint64_t s    = 12345;
+  auto          rnd  = [&]
+  {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(s >> 11) * 0x1.0p-53 - 0.5;
+  };
+  auto          rvec = [&](double scale) { return Vec3{scale * rnd(), scale * rnd(), scale * rnd()}; };
+  for (int t = 0; t < 1000; ++t)
+  {
+    const double ri = r * (1 + 0.2 * rnd()), rj = r * (1 + 0.2 * rnd());
+    const Vec3   xi = rvec(r), xj = xi + Vec3{ri + rj, 0, 0} + rvec(0.1 * r);
+    const auto   k  = PairKinematics::of(
+        xi, xj, ri, rj, rvec(1e-2), rvec(1e-2), rvec(10.0), rvec(10.0), 1e-8);
+    BondProperties q = ParallelBondLaw::make(
+        ri, rj, ri + rj + 0.01 * r * rnd(), E, ratio, 1.0, sigma_c * (1 + 0.3 * rnd()), tau_c);
+    q.tan_phi = t % 2 ? 0.0 : 1.0 + rnd(); // with and without friction angle (Eq. 16a)
+    const BondForces s0{q.kn * q.area() * 1e-6 * rnd(), rvec(0.05), 1e-6 * rnd(), rvec(1e-5)};
+    BondForces       a = s0, b = s0;
+    const PairForce  fa = ParallelBondLaw::compute(k, q, a);
+    const PairForce  fb = ParallelBondLaw::compute_fast(k, BondConstants::of(q), b);
+    auto             near = [](double x, double y, double scale)
+    { return std::fabs(x - y) <= 1e-12 * scale; };
+    const double fsc = norm(fa.f_j) + 1e-30, msc = norm(fa.m_j) + norm(fa.m_i) + 1e-30;
+    for (int c = 0; c < 3; ++c)
+    {
+      EXPECT_TRUE(near(fa.f_j[c], fb.f_j[c], fsc));
+      EXPECT_TRUE(near(fa.m_i[c], fb.m_i[c], msc));
+      EXPECT_TRUE(near(fa.m_j[c], fb.m_j[c], msc));
+      EXPECT_TRUE(near(a.fs[c], b.fs[c], fsc));
+      EXPECT_TRUE(near(a.mb[c], b.mb[c], msc));
+    }
+    EXPECT_TRUE(near(a.fn, b.fn, fsc));
+    EXPECT_TRUE(near(a.mt, b.mt, msc));
+    EXPECT_TRUE(near(fa.energy, fb.energy, fa.energy));
+    EXPECT_TRUE(near(fa.breaking, fb.breaking, fa.breaking));
+    EXPECT_EQ(fa.mode, fb.mode);
+  }
 }

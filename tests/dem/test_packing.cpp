@@ -83,3 +83,90 @@ TEST(DemPacking, KerfAndNotch)
   EXPECT_FALSE(crosses_notch(g, {3e-3, -0.4e-3, 0}, {3e-3, 0.4e-3, 0}));
   EXPECT_FALSE(crosses_notch(g, {1e-3, 0.1e-3, 0}, {1e-3, 0.4e-3, 0}));
 }
+
+TEST(DemPacking, BandVolumeClosedForm)
+{
+  const Shape disc{Shape::Axis::z, 10e-3, 4e-3};
+  EXPECT_NEAR(band_volume(disc, 10e-3), disc.volume(), 1e-12 * disc.volume());
+  EXPECT_NEAR(band_volume(disc, 20e-3), disc.volume(), 1e-12 * disc.volume());
+  EXPECT_DOUBLE_EQ(band_volume(disc, 0), 0);
+  // Thin band: a rectangle 2h x 2R (relative error h^2/(6 R^2)).
+  EXPECT_NEAR(band_volume(disc, 1e-5), 2e-5 * 20e-3 * 4e-3, 1e-6 * 2e-5 * 20e-3 * 4e-3);
+  // Half a disc: h = R sin(pi/6) = R/2 gives 2 (R^2 sqrt(3)/4 + R^2 pi/6) L.
+  const double R = 10e-3;
+  EXPECT_NEAR(band_volume(disc, 0.5 * R), 2 * (R * R * std::sqrt(3.0) / 4 + R * R * M_PI / 6) * 4e-3,
+              1e-15);
+}
+
+TEST(DemPacking, MultiResolutionBand)
+{
+  // Fine radii only in |y| < h, coarse radii (1.5 x) outside; dense, no overlaps, reproducible
+  // for 1 and 2 threads, and the uniform packing is unchanged when the band is off.
+  const Shape disc{Shape::Axis::z, 8e-3, 3e-3};
+  auto        o       = small_disc_options();
+  o.solid_fraction    = 0.57;
+  o.max_iterations    = 2000; // short budget (test time); the C-8 band scene relaxes to 1e-3
+  o.threads           = 1;
+  o.band_half_width   = 2e-3;
+  o.coarse_radius_min = 0.55e-3;
+  o.coarse_radius_max = 0.6e-3;
+  PackingStats st;
+  const auto   a = pack(disc, o, &st);
+  std::cout << "multi-resolution: " << st.particles << " particles (" << st.coarse_particles
+            << " coarse), solid fraction " << st.solid_fraction << ", max overlap/rmin "
+            << st.max_overlap << ", " << st.iterations << " iterations\n";
+  EXPECT_GE(st.solid_fraction, 0.57);
+  EXPECT_LT(st.max_overlap, 0.1); // uniform packings of this size: ~0.04 (wall effect)
+  ASSERT_GT(st.coarse_particles, 0);
+  ASSERT_LT(st.coarse_particles, st.particles);
+  // The fine particles fill the band's share of the volume: their volume / band volume equals
+  // the coarse particles' volume / the rest, both the target fraction (to one particle).
+  double vf = 0, vc = 0;
+  long   fine_in_band = 0, fine = 0, coarse_in_band = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+  {
+    const double v  = 4.0 / 3.0 * M_PI * std::pow(a.radius[i], 3);
+    const bool   in = std::fabs(a.pos[i].y) < o.band_half_width;
+    if (a.radius[i] <= o.radius_max)
+    {
+      vf += v;
+      ++fine;
+      fine_in_band += in;
+    }
+    else
+    {
+      vc += v;
+      coarse_in_band += std::fabs(a.pos[i].y) < o.band_half_width - a.radius[i];
+    }
+  }
+  const double Vb = band_volume(disc, o.band_half_width);
+  EXPECT_NEAR(vf / Vb, 0.57, 0.01);
+  EXPECT_NEAR(vc / (disc.volume() - Vb), 0.57, 0.02);
+  // Relaxation moves particles, but the band stays fine: most fine centres remain in it and no
+  // coarse particle lies wholly inside it.
+  EXPECT_GT(fine_in_band, 0.9 * fine);
+  EXPECT_LT(coarse_in_band, 0.02 * st.coarse_particles + 1);
+  o.threads     = 2;
+  const auto b2 = pack(disc, o);
+  ASSERT_EQ(a.size(), b2.size());
+  for (std::size_t i = 0; i < a.size(); ++i)
+    ASSERT_EQ(a.pos[i].y, b2.pos[i].y) << i;
+  // Band off: the coarse radii are ignored and the packing is the uniform one.
+  auto u = small_disc_options();
+  u.max_iterations = 200;
+  u.threads        = 1;
+  auto v           = u;
+  v.coarse_radius_min = 0.55e-3;
+  v.coarse_radius_max = 0.6e-3;
+  const auto pu = pack(disc, u), pv = pack(disc, v);
+  ASSERT_EQ(pu.size(), pv.size());
+  for (std::size_t i = 0; i < pu.size(); ++i)
+    ASSERT_EQ(pu.pos[i].x, pv.pos[i].x);
+  // Bad coarse radii or a band as wide as the disc.
+  auto bad              = o;
+  bad.coarse_radius_min = 0;
+  EXPECT_THROW(pack(disc, bad), std::invalid_argument);
+  bad                 = o;
+  bad.band_half_width = 8e-3;
+  EXPECT_THROW(pack(disc, bad), std::invalid_argument);
+}

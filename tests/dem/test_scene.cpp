@@ -134,3 +134,52 @@ TEST(DemScene, UnstableTimeStepStopsTheRunWithoutResults)
   EXPECT_FALSE(fs::exists(fs::path(o.out_dir) / "summary.json"));
   EXPECT_FALSE(fs::exists(fs::path(o.out_dir) / "force_displacement.csv"));
 }
+
+// UCS: Young's modulus and Poisson's ratio in summary.json are the least-squares slopes of the
+// rows of force_displacement.csv between 10 % and 50 % of the peak (stress over gauge strain,
+// lateral over gauge strain); nu is physical, and the platen-based modulus (end compliance of
+// the contact layers included) is below the gauge one.
+TEST(DemScene, UcsReportsYoungsModulusAndPoissonRatioFromTheGauges)
+{
+  const std::string scene = CCNBD_SOURCE_DIR "/data/scenes/ucs-synthetic.toml";
+  RunOptions        o;
+  o.out_dir         = fresh_dir("ucs").string();
+  o.max_steps       = 4000;
+  const RunResult r = run_scene(scene, o);
+  const auto&     j = r.summary;
+  ASSERT_TRUE(j.contains("youngs_modulus_Pa") && j.contains("poisson_ratio"));
+  const double E = j["youngs_modulus_Pa"], nu = j["poisson_ratio"];
+  double       pk = 0;
+  std::size_t  ipk = 0;
+  for (std::size_t k = 0; k < r.samples.size(); ++k)
+    if (r.samples[k].force > pk)
+    {
+      pk  = r.samples[k].force;
+      ipk = k;
+    }
+  const double R = 2.5e-3, area = M_PI * R * R;
+  double       n = 0, sx = 0, sy = 0, sz = 0, sxx = 0, sxy = 0, sxz = 0;
+  for (std::size_t k = 0; k <= ipk; ++k)
+  {
+    const Sample& s = r.samples[k];
+    if (s.force < 0.1 * pk || s.force > 0.5 * pk)
+      continue;
+    const double x = s.gauge_strain, y = s.force / area, z = s.lateral_strain;
+    n += 1;
+    sx += x;
+    sy += y;
+    sz += z;
+    sxx += x * x;
+    sxy += x * y;
+    sxz += x * z;
+  }
+  ASSERT_GE(n, 3);
+  const double den = n * sxx - sx * sx;
+  EXPECT_NEAR(E, (n * sxy - sx * sy) / den, 1e-9 * E);
+  EXPECT_NEAR(nu, (n * sxz - sx * sz) / den, 1e-9);
+  EXPECT_GT(E, 0.2e9);
+  EXPECT_LT(E, 10e9);
+  EXPECT_GT(nu, 0.0);
+  EXPECT_LT(nu, 0.5);
+  EXPECT_LT(j["youngs_modulus_platen_Pa"].get<double>(), E);
+}

@@ -153,6 +153,7 @@ struct BondProperties
   double length0 = 0;            ///< centre distance at bonding [m]
   double kn = 0, ks = 0;         ///< stiffness per unit area [Pa/m]
   double sigma_c = 0, tau_c = 0; ///< strengths [Pa]
+  double tan_phi = 0;            ///< tan of the bond friction angle (Eq. 16a; 0: Table 2)
 
   double area() const { return M_PI * radius * radius; }
   double inertia() const { return 0.25 * M_PI * radius * radius * radius * radius; }
@@ -166,6 +167,42 @@ struct BondForces
   Vec3   fs;     ///< shear force on j [N]
   double mt = 0; ///< twisting moment on j [N m]
   Vec3   mb;     ///< bending moment on j [N m]
+};
+
+/// The constants of a bond that the time loop needs, with the reciprocals precomputed so that
+/// the fast path (ParallelBondLaw::compute_fast) has no division.
+struct BondConstants
+{
+  double L0 = 0;                         ///< centre distance at bonding [m]
+  double knA = 0, ksA = 0;               ///< kn_bar A, ks_bar A [N/m]
+  double knI = 0, ksJ = 0;               ///< kn_bar I, ks_bar J [N m]
+  double inv_knA = 0, inv_ksA = 0;       ///< their reciprocals
+  double inv_knI = 0, inv_ksJ = 0;
+  double invA = 0, R_I = 0, R_J = 0;     ///< 1/A, R_b/I, R_b/J
+  double inv_sigma_c = 0;                ///< 1/tensile strength
+  double tau_c = 0, tan_phi = 0;         ///< shear strength, tan of the friction angle
+
+  static BondConstants of(const BondProperties& p)
+  {
+    BondConstants c;
+    const double  A = p.area(), I = p.inertia(), J = p.polar();
+    c.L0          = p.length0;
+    c.knA         = p.kn * A;
+    c.ksA         = p.ks * A;
+    c.knI         = p.kn * I;
+    c.ksJ         = p.ks * J;
+    c.inv_knA     = 1.0 / c.knA;
+    c.inv_ksA     = 1.0 / c.ksA;
+    c.inv_knI     = 1.0 / c.knI;
+    c.inv_ksJ     = 1.0 / c.ksJ;
+    c.invA        = 1.0 / A;
+    c.R_I         = p.radius / I;
+    c.R_J         = p.radius / J;
+    c.inv_sigma_c = 1.0 / p.sigma_c;
+    c.tau_c       = p.tau_c;
+    c.tan_phi     = p.tan_phi;
+    return c;
+  }
 };
 
 /// Parallel bond of Potyondy & Cundall (2004), docs/dem-model.md Sect. 4, Eqs. 11-17.
@@ -219,7 +256,35 @@ public:
     out.energy         = energy(p, s);
     const double sigma = s.fn / A + norm(s.mb) * p.radius / I; // Eq. 15
     const double tau   = norm(s.fs) / A + std::fabs(s.mt) * p.radius / J;
-    const double bt = sigma / p.sigma_c, bs = tau / p.tau_c;
+    const double tau_s = p.tau_c + std::fmax(0.0, -s.fn / A) * p.tan_phi; // Eq. 16a
+    const double bt = sigma / p.sigma_c, bs = tau / tau_s;
+    out.breaking = std::fmax(bt, bs);
+    out.mode     = bt >= bs ? 1 : 2;
+    return out;
+  }
+
+  /// The same law (Eqs. 12-17) with precomputed constants: the time loop's fast path, equal to
+  /// compute() to rounding (tests/dem/test_bonds.cpp).
+  static PairForce compute_fast(const PairKinematics& k, const BondConstants& c, BondForces& s)
+  {
+    s.fn             = c.knA * (k.d - c.L0);                         // Eq. 12 (total)
+    s.fs             = rotate_into_plane(s.fs, k.n) - c.ksA * k.du_shear; // Eq. 13
+    const double dtw = dot(k.dtheta, k.n);
+    const Vec3   dtb = k.dtheta - dtw * k.n;
+    s.mt             = s.mt - c.ksJ * dtw;                         // Eq. 14
+    s.mb             = rotate_into_plane(s.mb, k.n) - c.knI * dtb; // Eq. 14
+    PairForce out;
+    out.f_j            = -s.fn * k.n + s.fs;
+    const Vec3 m       = s.mt * k.n + s.mb;
+    out.m_j            = cross(k.cj, out.f_j) + m;
+    out.m_i            = cross(k.ci, -out.f_j) - m;
+    const double fs2   = norm2(s.fs), mb2 = norm2(s.mb);
+    out.energy         = 0.5 * (s.fn * s.fn * c.inv_knA + fs2 * c.inv_ksA +
+                        s.mt * s.mt * c.inv_ksJ + mb2 * c.inv_knI); // Eq. 17
+    const double sigma = s.fn * c.invA + std::sqrt(mb2) * c.R_I;      // Eq. 15
+    const double tau   = std::sqrt(fs2) * c.invA + std::fabs(s.mt) * c.R_J;
+    const double tau_s = c.tau_c + std::fmax(0.0, -s.fn * c.invA) * c.tan_phi; // Eq. 16a
+    const double bt = sigma * c.inv_sigma_c, bs = tau / tau_s;
     out.breaking = std::fmax(bt, bs);
     out.mode     = bt >= bs ? 1 : 2;
     return out;

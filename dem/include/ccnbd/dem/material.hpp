@@ -25,6 +25,7 @@ struct Material
   double bond_shear_strength      = 0; ///< mean [Pa]
   double bond_shear_strength_sd   = 0; ///< standard deviation [Pa]
   double bond_radius_multiplier   = 0; ///< bond radius / min(r_i, r_j) [-]
+  double bond_friction_angle      = 0; ///< [deg], Eq. 16a of docs/dem-model.md
 };
 
 /// The declared parameter set with Table 2 of the paper as defaults.

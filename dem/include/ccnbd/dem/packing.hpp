@@ -50,7 +50,16 @@ struct PackingOptions
   long          max_iterations = 20000;
   std::uint64_t seed           = 1;
   int           threads        = 1;
+  /// Multi-resolution packing (issue 5): > 0 puts the radii [radius_min, radius_max] only in the
+  /// band |y| < band_half_width about the crack plane y = 0 (the ligament band where the
+  /// fracture runs) and radii [coarse_radius_min, coarse_radius_max] elsewhere. 0: uniform.
+  double band_half_width   = 0;
+  double coarse_radius_min = 0, coarse_radius_max = 0; ///< [m], used when band_half_width > 0
 };
+
+/// Volume of the shape within |y| < h (y is a radial coordinate for both axes): a circular
+/// strip of half-width h times the length.
+double band_volume(const Shape& shape, double h);
 
 struct PackingStats
 {
@@ -58,10 +67,14 @@ struct PackingStats
   double max_overlap    = 0; ///< largest overlap / r_min after relaxation
   long   iterations     = 0;
   long   particles      = 0;
+  long   coarse_particles = 0; ///< drawn from the coarse radii (multi-resolution packing)
 };
 
 /// Places radii uniform in [r_min, r_max] at random and grows them to the target solid fraction,
-/// removing overlaps after each growth step (Jacobi projection, docs/dem-model.md Eq. 22).
+/// removing overlaps after each growth step (FIRE relaxation, docs/dem-model.md Eq. 22). With a
+/// band (multi-resolution), the fine radii fill the band and the coarse radii the rest to the
+/// same solid fraction; each particle starts at a random centre in its own region and moves
+/// freely during relaxation. Throws std::invalid_argument on radii that are not 0 < min <= max.
 ParticleStore pack(const Shape& shape, const PackingOptions& opt, PackingStats* stats = nullptr);
 
 /// True when the point lies in the saw kerf of the chevron notch: |y| < w/2 and inside a saw

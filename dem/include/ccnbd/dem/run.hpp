@@ -27,7 +27,9 @@ struct Sample
   long        step = 0;
   double      time = 0, displacement = 0, force = 0, force_left = 0, force_right = 0;
   EnergyBooks books;
-  long        broken = 0;
+  long        broken         = 0;
+  double      lateral_strain = 0; ///< UCS: mean radial strain of the mantle's middle half [-]
+  double      gauge_strain   = 0; ///< UCS: axial shortening strain between two gauge slabs [-]
 };
 
 struct RunResult

@@ -44,6 +44,7 @@ struct Specimen3D
   double            porosity       = 0;
   double            coordination   = 0; ///< 2 bonds / particles
   long              removed_kerf = 0, removed_flats = 0, removed_loose = 0;
+  long              unbreakable_bonds = 0; ///< in the platen zones (platen.unbreakable_depth)
   double            dt_critical = 0;
 };
 

@@ -136,10 +136,19 @@ private:
   std::vector<Vec3>    pos_at_build_;
   std::vector<AeEvent> events_;
 
-  // Per-interaction results of the current step (written in parallel, one slot each).
-  std::vector<Vec3>   bf_, bmi_, bmj_, cf_, cmi_, cmj_;
-  std::vector<double> be_, bbreak_, ce_, cslip_;
-  std::vector<int>    bmode_;
+  // Per-interaction results of the current step (written in parallel, one slot each): force
+  // on j and the moments on i and j side by side, so that the gather reads one cache line.
+  struct PairOut
+  {
+    Vec3 f, mi, mj;
+  };
+  std::vector<PairOut>       bout_, cout_;
+  std::vector<double>        be_, bbreak_, ce_, cslip_;
+  std::vector<int>           bmode_;
+  std::vector<BondConstants> bc_;   ///< per bond, from b_ (derived, not checkpointed)
+  std::vector<std::int32_t>  cact_; ///< contacts whose pair has no intact bond, ascending
+  double                     moved2_ = 0; ///< largest squared move since the list was built
+  double                     e_bond_ = 0; ///< energy scale of the run-time check [J]
   // Per-particle results.
   std::vector<Vec3>   pf_, pm_, wall_fs_left_, wall_fs_right_;
   std::vector<double> pe_, pslip_, pfl_, pfr_, ek_, ed_, ew_;

@@ -41,6 +41,7 @@ struct BondStore
   std::vector<double>       length0;        ///< centre distance at bonding [m]
   std::vector<double>       kn, ks;         ///< stiffness per unit area [Pa/m]
   std::vector<double>       sigma_c, tau_c; ///< strengths [Pa]
+  std::vector<double>       tan_phi;        ///< tan of the bond friction angle (0: none)
   std::vector<double>       fn;             ///< normal force, tension positive [N]
   std::vector<Vec3>         fs;             ///< shear force on j [N]
   std::vector<double>       mt;             ///< twisting moment on j (along n) [N m]

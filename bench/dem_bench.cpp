@@ -1,0 +1,104 @@
+// DEM speed benchmark (issue 5): the time loop of a fixed scene (default: the coarse C-8 packing,
+// data/scenes/ccnbd-c8-coarse.toml) for a fixed number of steps from the start of loading, at 1
+// and 2 threads side by side. Counters: particle_steps/s (particles x steps per wall second) and
+// bond_updates/s (bonds x steps per wall second). The packing is built once, outside the timing.
+//
+//   build-x/bench/dem_bench [--scene FILE] [--steps N] [--threads-max T] [benchmark flags]
+//
+// Results do not depend on the thread count (tested in tests/dem); only the speed does.
+#include "ccnbd/dem/scene.hpp"
+#include "ccnbd/dem/simulation.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace
+{
+std::string scene_path = CCNBD_SOURCE_DIR "/data/scenes/ccnbd-c8-coarse.toml";
+long        n_steps    = 1000;
+
+const ccnbd::dem::Specimen3D& specimen()
+{
+  static std::unique_ptr<ccnbd::dem::Specimen3D> s;
+  if (!s)
+  {
+    const auto scene = ccnbd::dem::read_scene(scene_path);
+    s = std::make_unique<ccnbd::dem::Specimen3D>(ccnbd::dem::build_specimen(scene, 2));
+    std::cerr << "dem_bench: " << scene_path << ": " << s->particles.size() << " particles, "
+              << s->bonds.size() << " bonds, " << n_steps << " steps per iteration\n";
+  }
+  return *s;
+}
+
+void BM_DemTimeLoop(benchmark::State& state)
+{
+  const auto& sp      = specimen();
+  auto        options = sp.options;
+  options.threads     = static_cast<int>(state.range(0));
+  double particle_steps = 0, bond_updates = 0;
+  for (auto _ : state)
+  {
+    state.PauseTiming();
+    ccnbd::dem::Simulation sim(sp.particles, sp.bonds, sp.contact, options, sp.platens);
+    state.ResumeTiming();
+    sim.run(n_steps);
+    benchmark::DoNotOptimize(sim.books().work);
+    particle_steps += static_cast<double>(sim.particles().size()) * n_steps;
+    bond_updates += static_cast<double>(sim.bonds().size()) * n_steps;
+  }
+  state.counters["particle_steps/s"] =
+      benchmark::Counter(particle_steps, benchmark::Counter::kIsRate);
+  state.counters["bond_updates/s"] = benchmark::Counter(bond_updates, benchmark::Counter::kIsRate);
+  state.counters["particles"]      = static_cast<double>(sp.particles.size());
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  benchmark::Initialize(&argc, argv);
+  int threads_max = 2;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if (a == "--scene" && i + 1 < argc)
+      scene_path = argv[++i];
+    else if (a == "--steps" && i + 1 < argc)
+      n_steps = std::atol(argv[++i]);
+    else if (a == "--threads-max" && i + 1 < argc)
+      threads_max = std::atoi(argv[++i]);
+    else
+    {
+      std::cerr << "dem_bench: unknown argument '" << a
+                << "' (valid: --scene FILE, --steps N >= 1, --threads-max T >= 1, and the "
+                   "--benchmark_* flags)\n";
+      return 2;
+    }
+  }
+  if (n_steps < 1 || threads_max < 1)
+  {
+    std::cerr << "dem_bench: --steps " << n_steps << ", --threads-max " << threads_max
+              << " (valid: both >= 1)\n";
+    return 2;
+  }
+  try
+  {
+    specimen();
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "dem_bench: " << e.what() << "\n";
+    return 2;
+  }
+  auto* b = benchmark::RegisterBenchmark("DemTimeLoop/threads", BM_DemTimeLoop);
+  for (int t = 1; t <= threads_max; ++t)
+    b->Arg(t);
+  b->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
