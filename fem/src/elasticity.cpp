@@ -75,13 +75,21 @@ int mpi_size()
   return s;
 }
 
-ElasticModel::Impl::Impl(int p)
-    : comm(MPI_COMM_WORLD), tria(MPI_COMM_WORLD), degree(p), fe_scalar(p), fe(FE_SimplexP<3>(p), 3),
+ElasticModel::Impl::Impl(int p, MPI_Comm c)
+    : comm(c), tria(c), degree(p), fe_scalar(p), fe(FE_SimplexP<3>(p), 3),
       mapping(FE_SimplexP<3>(1))
 {
 }
 
 ElasticModel::ElasticModel(const std::string& msh_path, int degree, int n_refinements)
+    : ElasticModel(msh_path, degree, n_refinements, false)
+{
+}
+
+ElasticModel::ElasticModel(const std::string& msh_path,
+                           int                degree,
+                           int                n_refinements,
+                           bool               rank_local)
 {
   ensure_mpi();
   if (degree < 1 || degree > 2)
@@ -89,7 +97,7 @@ ElasticModel::ElasticModel(const std::string& msh_path, int degree, int n_refine
   if (n_refinements < 0 || n_refinements > 3)
     throw InputError("fem: refinements " + std::to_string(n_refinements) + " (valid: 0..3)");
   const auto t0 = std::chrono::steady_clock::now();
-  impl_         = std::make_unique<Impl>(degree);
+  impl_ = std::make_unique<Impl>(degree, rank_local ? MPI_COMM_SELF : MPI_COMM_WORLD);
   std::ifstream in(msh_path);
   if (!in)
     throw InputError("fem: cannot open mesh file '" + msh_path + "'");
@@ -100,7 +108,7 @@ ElasticModel::ElasticModel(const std::string& msh_path, int degree, int n_refine
     impl_->tria.refine_global(n_refinements);
   stats_.t_read  = seconds_since(t0);
   stats_.n_cells = impl_->tria.n_global_active_cells();
-  stats_.n_ranks = mpi_size();
+  stats_.n_ranks = Utilities::MPI::n_mpi_processes(impl_->comm);
 }
 
 ElasticModel::~ElasticModel() = default;
@@ -182,7 +190,9 @@ const SolveStats& ElasticModel::solve(const Material& m, const Load& load, const
   t0                                      = std::chrono::steady_clock::now();
   const double                     lambda = m.E * m.nu / ((1 + m.nu) * (1 - 2 * m.nu));
   const double                     mu     = m.E / (2 * (1 + m.nu));
-  const QGaussSimplex<3>           quad(d.degree + 1);
+  // grad(phi_i) . grad(phi_j) on an affine tet has degree 2(p - 1); QGaussSimplex(n) is exact
+  // to degree 2n - 1, so n = p integrates the stiffness exactly (P2: 4 points, not 10)
+  const QGaussSimplex<3>           quad(d.degree);
   const QGaussSimplex<2>           fquad(d.degree + 1);
   FEValues<3>                      fev(d.mapping, d.fe, quad, update_gradients | update_JxW_values);
   FEFaceValues<3>                  ffv(d.mapping,
@@ -306,18 +316,37 @@ const SolveStats& ElasticModel::solve(const Material& m, const Load& load, const
       modes[5 * n_local + k] = ry[c];
     }
   }
+  // node-wise aggregation needs the numbering index % 3 == component for every owned DoF
+  bool interleaved = opt.amg_nodal && d.owned.n_elements() % 3 == 0;
+  for (const auto& cell : d.dof.active_cell_iterators())
+  {
+    if (!interleaved)
+      break;
+    if (!cell->is_locally_owned())
+      continue;
+    cell->get_dof_indices(dofs);
+    for (unsigned int i = 0; i < nd; ++i)
+      if (d.owned.is_element(dofs[i]) &&
+          (d.owned.index_within_set(dofs[i]) % 3 != d.fe.system_to_component_index(i).first))
+        interleaved = false;
+  }
+  interleaved      = Utilities::MPI::min(int(interleaved), d.comm) == 1;
+  stats_.amg_nodal = interleaved;
   TrilinosWrappers::PreconditionAMG                 amg;
   TrilinosWrappers::PreconditionAMG::AdditionalData data;
   data.elliptic              = true;
   data.higher_order_elements = d.degree > 1;
-  data.smoother_sweeps       = 2;
-  data.aggregation_threshold = 0.02;
+  data.smoother_sweeps       = unsigned(std::max(1, opt.amg_sweeps));
+  data.aggregation_threshold = opt.amg_threshold;
   Teuchos::ParameterList              plist;
   std::unique_ptr<Epetra_MultiVector> dcm;
   data.set_parameters(plist, dcm, d.matrix);
   plist.set("null space: type", "pre-computed");
   plist.set("null space: dimension", 6);
   plist.set("null space: vectors", modes.data());
+  plist.set("PDE equations", interleaved ? 3 : 1);
+  plist.set("aggregation: damping factor", opt.amg_damping);
+  plist.set("coarse: max size", std::max(opt.amg_coarse_size, 6));
   amg.initialize(d.matrix, plist);
   stats_.t_precondition = seconds_since(t0);
 
@@ -360,14 +389,14 @@ void ElasticModel::write_vtu(const std::string& path) const
       3, DataComponentInterpretation::component_is_part_of_vector);
   out.add_data_vector(d.ghosted, names, DataOut<3>::type_dof_data, interp);
   out.build_patches(d.mapping, d.degree);
-  if (mpi_size() == 1)
+  if (Utilities::MPI::n_mpi_processes(d.comm) == 1)
   {
     write_file_atomic(path, [&](std::ostream& os) { out.write_vtu(os); });
     return;
   }
   const std::string tmp = path + ".tmp.vtu";
   out.write_vtu_in_parallel(tmp, d.comm);
-  if (mpi_rank() == 0)
+  if (Utilities::MPI::this_mpi_process(d.comm) == 0)
     std::rename(tmp.c_str(), path.c_str());
 }
 } // namespace ccnbd::fem

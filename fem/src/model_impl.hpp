@@ -17,7 +17,7 @@ namespace ccnbd::fem
 {
 struct ElasticModel::Impl
 {
-  explicit Impl(int degree);
+  Impl(int degree, MPI_Comm comm);
 
   MPI_Comm                                   comm;
   dealii::parallel::shared::Triangulation<3> tria;

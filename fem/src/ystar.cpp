@@ -60,11 +60,88 @@ double model_crack_area(const meshes::ChevronGeometry& g, meshes::Model m, doubl
   }
 }
 
-struct Solved
+/// Every rank's string, in rank order, on every rank.
+std::vector<std::string> allgather(const std::string& mine)
 {
-  AlphaPoint  point;
-  std::string msh;
-};
+  int n = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  int              len = int(mine.size());
+  std::vector<int> lens(n), offs(n, 0);
+  MPI_Allgather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  for (int r = 1; r < n; ++r)
+    offs[r] = offs[r - 1] + lens[r - 1];
+  std::string all(std::size_t(offs[n - 1] + lens[n - 1]), '\0');
+  MPI_Allgatherv(
+      mine.data(), len, MPI_CHAR, all.data(), lens.data(), offs.data(), MPI_CHAR, MPI_COMM_WORLD);
+  std::vector<std::string> parts;
+  for (int r = 0; r < n; ++r)
+    parts.push_back(all.substr(std::size_t(offs[r]), std::size_t(lens[r])));
+  return parts;
+}
+
+// One solved crack length as JSON (doubles round-trip exactly through nlohmann's dump), to
+// gather the curve of an alpha-parallel run.
+nlohmann::json point_to_json(const AlphaPoint& p)
+{
+  nlohmann::json j = {{"n", {p.alpha, p.a, p.b, p.Y_energy, p.Y_mid, p.Y_meanK, p.Y_compliance,
+                             p.G_avg, p.U_model, p.int_J, p.ring_spread, p.t_mesh, p.t_read,
+                             p.t_setup, p.t_assemble, p.t_precondition, p.t_solve, p.t_integrals,
+                             p.t_total}},
+                      {"i", {p.n_dofs, p.n_cells, std::size_t(p.iterations), std::size_t(p.converged),
+                             std::size_t(p.amg_nodal)}},
+                      {"flags", p.flags}};
+  for (const auto& f : p.front)
+    j["front"].push_back({{"x", f.x},
+                          {"n", {f.s, f.weight, f.J_avg, f.K_I_avg, f.K_J, f.ring_spread}},
+                          {"J", f.J},
+                          {"K", f.K_I},
+                          {"b",
+                           {f.end_point, f.on_free_surface, f.rings_disagree, f.reaches_load_patch,
+                            f.reaches_kerf}}});
+  return j;
+}
+
+AlphaPoint point_from_json(const nlohmann::json& j)
+{
+  AlphaPoint  p;
+  const auto& n = j.at("n");
+  double* d[] = {&p.alpha, &p.a, &p.b, &p.Y_energy, &p.Y_mid, &p.Y_meanK, &p.Y_compliance,
+                 &p.G_avg, &p.U_model, &p.int_J, &p.ring_spread, &p.t_mesh, &p.t_read,
+                 &p.t_setup, &p.t_assemble, &p.t_precondition, &p.t_solve, &p.t_integrals,
+                 &p.t_total};
+  for (std::size_t k = 0; k < std::size(d); ++k)
+    *d[k] = n.at(k).get<double>();
+  const auto& i = j.at("i");
+  p.n_dofs      = i.at(0).get<std::size_t>();
+  p.n_cells     = i.at(1).get<std::size_t>();
+  p.iterations  = int(i.at(2).get<std::size_t>());
+  p.converged   = i.at(3).get<std::size_t>() != 0;
+  p.amg_nodal   = i.at(4).get<std::size_t>() != 0;
+  p.flags       = j.at("flags").get<std::vector<std::string>>();
+  if (j.contains("front"))
+    for (const auto& f : j.at("front"))
+    {
+      FrontPointResult r;
+      r.x                  = f.at("x").get<Vec3>();
+      const auto& v        = f.at("n");
+      r.s                  = v.at(0).get<double>();
+      r.weight             = v.at(1).get<double>();
+      r.J_avg              = v.at(2).get<double>();
+      r.K_I_avg            = v.at(3).get<double>();
+      r.K_J                = v.at(4).get<double>();
+      r.ring_spread        = v.at(5).get<double>();
+      r.J                  = f.at("J").get<std::vector<double>>();
+      r.K_I                = f.at("K").get<std::vector<double>>();
+      const auto& b        = f.at("b");
+      r.end_point          = b.at(0).get<bool>();
+      r.on_free_surface    = b.at(1).get<bool>();
+      r.rings_disagree     = b.at(2).get<bool>();
+      r.reaches_load_patch = b.at(3).get<bool>();
+      r.reaches_kerf       = b.at(4).get<bool>();
+      p.front.push_back(r);
+    }
+  return p;
+}
 } // namespace
 
 ParameterSet ystar_parameters()
@@ -121,11 +198,44 @@ ParameterSet ystar_parameters()
   p.declare_integer(
       "fem.refinements", 0, Range::closed(0, 2), "global refinements of each gmsh mesh");
   p.declare_real(
-      "fem.rel_tol", 1e-10, Range{1e-14, 1e-4, true, true}, "1", "CG stop: ||r|| <= rel_tol ||b||");
+      "fem.rel_tol",
+      1e-8,
+      Range{1e-14, 1e-4, true, true},
+      "1",
+      "CG stop: ||r|| <= rel_tol ||b|| (1e-8 and 1e-10 give the same Y* to 8 digits; 1e-6 moves it by "
+      "7e-7; docs/fem-ystar.md)");
   p.declare_integer("fem.max_iterations",
                     4000,
                     Range::closed(1, 100000),
                     "CG iteration limit (a run that hits it is flagged solver_not_converged)");
+  p.declare_integer("fem.amg_sweeps",
+                    2,
+                    Range::closed(1, 10),
+                    "Chebyshev smoother sweeps per ML level");
+  p.declare_real("fem.amg_threshold",
+                 0.02,
+                 Range{0, 1, true, false},
+                 "1",
+                 "ML aggregation drop threshold");
+  p.declare_integer("fem.amg_nodal",
+                    1,
+                    Range::closed(0, 1),
+                    "1: ML aggregates the 3 DoFs of a node together (PDE equations = 3); 0: by DoF");
+  p.declare_real("fem.amg_damping",
+                 0,
+                 Range{0, 2, true, true},
+                 "1",
+                 "ML prolongator smoothing factor: 0 = plain aggregation (setup 4x cheaper, 1.6x "
+                 "more CG iterations, net faster; docs/fem-ystar.md), 4/3 = ML's smoothed "
+                 "aggregation");
+  p.declare_integer(
+      "fem.amg_coarse_size", 2000, Range::closed(6, 100000), "ML direct coarse solve below this size");
+  p.declare_text("ystar.mpi_mode",
+                 "auto",
+                 {"auto", "alphas", "solve"},
+                 "under mpirun: alphas = each rank solves whole crack lengths (the curve equals the "
+                 "1-rank one exactly), solve = every solve is distributed over the ranks, auto = "
+                 "alphas when n_alpha >= ranks");
   p.declare_integer("rings.n", 4, Range::closed(1, 8), "number of q-function rings");
   p.declare_real("rings.size_over_h",
                  1.0,
@@ -137,6 +247,36 @@ ParameterSet ystar_parameters()
                  Range{0, 1, false, true},
                  "1",
                  "relative spread of J over the rings (ring 1 excluded) that is flagged");
+  return p;
+}
+
+ParameterSet ystar_mesh_parameters()
+{
+  const ParameterSet base = meshes::ccnbd_mesh_parameters();
+  ParameterSet       p(base.title());
+  for (const auto& e : base.entries())
+  {
+    double      v   = e.number;
+    std::string doc = e.doc;
+    if (e.name == "mesh.h_front" || e.name == "mesh.h_global")
+    {
+      v = e.name == "mesh.h_front" ? 0.5e-3 : 8e-3;
+      doc += " (Y* default: level 0 of the C-8 mesh study, within 0.3 % of the finest level; "
+             "docs/fem-ystar.md)";
+    }
+    switch (e.kind)
+    {
+    case ParameterSet::Kind::real:
+      p.declare_real(e.name, v, e.range, e.unit, doc);
+      break;
+    case ParameterSet::Kind::integer:
+      p.declare_integer(e.name, long(v), e.range, doc);
+      break;
+    case ParameterSet::Kind::text:
+      p.declare_text(e.name, e.text, e.choices, doc);
+      break;
+    }
+  }
   return p;
 }
 
@@ -244,8 +384,14 @@ YstarResult compute_ystar(const Specimen&     s,
   SolverOptions so;
   so.rel_tol        = fp.real("fem.rel_tol");
   so.max_iterations = int(fp.integer("fem.max_iterations"));
+  so.amg_sweeps      = int(fp.integer("fem.amg_sweeps"));
+  so.amg_threshold   = fp.real("fem.amg_threshold");
+  so.amg_nodal       = fp.integer("fem.amg_nodal") == 1;
+  so.amg_damping     = fp.real("fem.amg_damping");
+  so.amg_coarse_size = int(fp.integer("fem.amg_coarse_size"));
 
-  const auto solve_at = [&](double alpha, const std::string& name, bool write_vtu)
+  // local = true: this rank alone meshes and solves (alpha-parallel runs)
+  const auto solve_at = [&](double alpha, const std::string& name, bool write_vtu, bool local)
   {
     AlphaPoint pt;
     pt.alpha         = alpha;
@@ -257,13 +403,16 @@ YstarResult compute_ystar(const Specimen&     s,
     auto t0          = std::chrono::steady_clock::now();
     // rank 0 writes the mesh, the others read its sidecar once it is there
     meshes::MeshInfo info;
-    if (mpi_rank() == 0)
+    if (local || mpi_rank() == 0)
       info = meshes::generate_ccnbd_mesh(req);
-    MPI_Barrier(MPI_COMM_WORLD);
-    if (mpi_rank() != 0)
-      info = meshes::read_mesh_info(meshes::sidecar_path(req.msh_path));
+    if (!local)
+    {
+      MPI_Barrier(MPI_COMM_WORLD);
+      if (mpi_rank() != 0)
+        info = meshes::read_mesh_info(meshes::sidecar_path(req.msh_path));
+    }
     pt.t_mesh = seconds_since(t0);
-    ElasticModel model(info.msh_path, int(fp.integer("fem.degree")), nref);
+    ElasticModel model(info.msh_path, int(fp.integer("fem.degree")), nref, local);
     Load         load;
     load.profile    = Load::Profile::hertz;
     load.force      = out.P * load_fraction(info.model);
@@ -304,6 +453,7 @@ YstarResult compute_ystar(const Specimen&     s,
     pt.t_read = st.t_read, pt.t_setup = st.t_setup, pt.t_assemble = st.t_assemble;
     pt.t_precondition = st.t_precondition, pt.t_solve = st.t_solve;
     pt.t_integrals = res.t_integrals;
+    pt.amg_nodal   = st.amg_nodal;
     // where the method fails: flags, never silent
     if (L < r_max)
       pt.flags.push_back("front_too_short: front length " + std::to_string(L * 1e3) +
@@ -322,6 +472,7 @@ YstarResult compute_ystar(const Specimen&     s,
       log::warning("ystar " + s.name + " alpha = " + std::to_string(alpha) + ": " + f);
     if (write_vtu)
       model.write_vtu(vtu_path);
+    pt.t_total = seconds_since(t0);
     return pt;
   };
 
@@ -333,17 +484,43 @@ YstarResult compute_ystar(const Specimen&     s,
     throw InputError("ystar: alpha range [" + std::to_string(lo) + ", " + std::to_string(hi) +
                      "] must lie inside (alpha0, alpha1) = (" + std::to_string(s.alpha0) + ", " +
                      std::to_string(s.alpha1) + ") of specimen " + s.name);
-  log::Progress progress("ystar " + s.name, n_alpha);
+  // MPI: "alphas" gives each rank whole crack lengths (rank r solves i = r, r + n, ...; every
+  // solve is the 1-rank solve, so the curve equals the serial one exactly); "solve" distributes
+  // each solve over all ranks. "auto" = alphas when there are at least as many crack lengths as
+  // ranks.
+  const int         n_ranks = mpi_size(), rank = mpi_rank();
+  const std::string mode    = fp.text("ystar.mpi_mode");
+  const bool        split   = n_ranks > 1 && (mode == "alphas" || (mode == "auto" && n_alpha >= n_ranks));
+  out.alpha_parallel        = split;
+  log::Progress progress("ystar " + s.name, split ? (n_alpha - rank + n_ranks - 1) / n_ranks : n_alpha);
+  int           done = 0;
+  std::vector<std::string> mine;
   for (int i = 0; i < n_alpha; ++i)
   {
+    if (split && i % n_ranks != rank)
+      continue;
     const double       alpha = n_alpha == 1 ? lo : lo + (hi - lo) * i / (n_alpha - 1.0);
     std::ostringstream name;
     name << s.name << "_alpha_" << std::fixed << std::setprecision(4) << alpha;
-    out.curve.push_back(solve_at(alpha, name.str(), false));
-    progress.update(i + 1);
+    const AlphaPoint pt = solve_at(alpha, name.str(), false, split);
+    progress.update(++done);
     log::info("ystar " + s.name + ": alpha = " + std::to_string(alpha) +
-              ", Y*_G = " + std::to_string(out.curve.back().Y_energy) + ", " +
-              std::to_string(out.curve.back().n_dofs) + " DoFs");
+              ", Y*_G = " + std::to_string(pt.Y_energy) + ", " + std::to_string(pt.n_dofs) +
+              " DoFs");
+    if (split)
+      mine.push_back(point_to_json(pt).dump());
+    else
+      out.curve.push_back(pt);
+  }
+  if (split) // every rank gets the whole curve, in alpha order
+  {
+    std::string packed = nlohmann::json(mine).dump();
+    for (const auto& part : allgather(packed))
+      for (const auto& sp : nlohmann::json::parse(part))
+        out.curve.push_back(point_from_json(nlohmann::json::parse(sp.get<std::string>())));
+    std::sort(out.curve.begin(),
+              out.curve.end(),
+              [](const AlphaPoint& a, const AlphaPoint& b) { return a.alpha < b.alpha; });
   }
   progress.finish();
   // compliance check: G = 2 dU_model/dA_model (Irwin-Kies, at fixed load) from a least-squares
@@ -421,7 +598,11 @@ YstarResult compute_ystar(const Specimen&     s,
       log::warning("ystar " + s.name + ": the " + m.definition +
                    " minimum is at the edge of the sampled alpha range (not a fitted minimum)");
   if (!vtu_path.empty())
-    solve_at(out.minima[0].alpha_m, s.name + "_alpha_m", true);
+  {
+    const auto t_vtu = std::chrono::steady_clock::now();
+    solve_at(out.minima[0].alpha_m, s.name + "_alpha_m", true, false);
+    out.t_vtu = seconds_since(t_vtu);
+  }
   out.vtu_path        = vtu_path;
   out.parameters_text = fp.to_string() + "\n" + mp.to_string();
   out.wall_s          = seconds_since(t_all);
@@ -475,17 +656,51 @@ nlohmann::json to_json(const YstarResult& r)
         {"iterations", p.iterations},
         {"converged", p.converged},
         {"flags", p.flags}};
-    c["wall_s"] = {{"mesh", p.t_mesh},
-                   {"read", p.t_read},
-                   {"setup", p.t_setup},
-                   {"assembly", p.t_assemble},
-                   {"amg_setup", p.t_precondition},
-                   {"solve", p.t_solve},
-                   {"integrals", p.t_integrals}};
+    c["timing"] = {{"mesh_s", p.t_mesh},
+                   {"read_s", p.t_read},
+                   {"dof_setup_s", p.t_setup},
+                   {"assembly_s", p.t_assemble},
+                   {"amg_setup_s", p.t_precondition},
+                   {"cg_solve_s", p.t_solve},
+                   {"integrals_s", p.t_integrals},
+                   {"total_s", p.t_total}};
+    c["amg_nodal"] = p.amg_nodal;
     j["curve"].push_back(c);
   }
+  // time split summed over the solves of the curve (the extra solve at alpha_m for the VTU
+  // is counted separately); wall_s is the whole call
+  const char*    keys[] = {"mesh_s",
+                           "read_s",
+                           "dof_setup_s",
+                           "assembly_s",
+                           "amg_setup_s",
+                           "cg_solve_s",
+                           "integrals_s",
+                           "curve_solves_s"};
+  double         sum[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  for (const auto& p : r.curve)
+  {
+    const double v[] = {p.t_mesh,
+                        p.t_read,
+                        p.t_setup,
+                        p.t_assemble,
+                        p.t_precondition,
+                        p.t_solve,
+                        p.t_integrals,
+                        p.t_total};
+    for (int k = 0; k < 8; ++k)
+      sum[k] += v[k];
+  }
+  nlohmann::json tot;
+  for (int k = 0; k < 8; ++k)
+    tot[keys[k]] = sum[k];
+  tot["n_solves"]           = r.curve.size();
+  tot["vtu_solve_s"]        = r.t_vtu;
+  tot["wall_s"]             = r.wall_s;
+  j["timing"]               = tot;
   j["wall_s"]    = r.wall_s;
   j["mpi_ranks"] = mpi_size();
+  j["mpi_mode"]  = r.alpha_parallel ? "alphas" : "solve";
   j["nu"]        = r.E_prime > 0 ? r.nu : 0.0;
   if (!r.vtu_path.empty())
     j["vtu"] = r.vtu_path;

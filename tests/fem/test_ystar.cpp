@@ -97,6 +97,38 @@ TEST(Ystar, FlagsRingsSolverAndLoadPatchAndIsCleanOtherwise)
   EXPECT_TRUE(has_flag(bad.curve[0], "domain_reaches_load_patch"));
 }
 
+TEST(Ystar, FlagsADomainReachingTheNotchWalls)
+{
+  // a 1 mm saw slot: rings of r_out up to 5 * 2.4 mm reach the slot walls beside the front
+  // (b(a)/2 = 9 mm at alpha = 0.55) but not the platen 16 mm ahead
+  auto fp = fem::ystar_parameters();
+  fp.set("ystar.n_alpha", "1");
+  fp.set("ystar.alpha_min", "0.55");
+  fp.set("rings.size_over_h", "2");
+  auto m = coarse_mesh();
+  m.set("mesh.kerf_width", "1e-3");
+  const auto r = fem::compute_ystar(c8(), fp, m, workdir("kerf"));
+  EXPECT_TRUE(has_flag(r.curve[0], "domain_reaches_notch_walls"));
+  EXPECT_FALSE(has_flag(r.curve[0], "domain_reaches_load_patch"));
+  // the time split is recorded for every solve
+  EXPECT_GT(r.curve[0].t_total, 0);
+  EXPECT_GE(r.curve[0].t_total,
+            r.curve[0].t_mesh + r.curve[0].t_assemble + r.curve[0].t_precondition +
+                r.curve[0].t_solve);
+}
+
+TEST(Ystar, MeshDefaultsAreTheChosenLevelOfTheMeshStudy)
+{
+  const auto m = fem::ystar_mesh_parameters();
+  EXPECT_DOUBLE_EQ(m.real("mesh.h_front"), 0.5e-3);
+  EXPECT_DOUBLE_EQ(m.real("mesh.h_global"), 8e-3);
+  // every other mesh parameter keeps the meshes/ default
+  const auto base = meshes::ccnbd_mesh_parameters();
+  EXPECT_EQ(m.entries().size(), base.entries().size());
+  EXPECT_DOUBLE_EQ(m.real("mesh.refine_layers"), base.real("mesh.refine_layers"));
+  EXPECT_EQ(m.text("mesh.model"), base.text("mesh.model"));
+}
+
 TEST(Ystar, EighthModelAgreesWithQuarterModelWithinHalfAPercent)
 {
   auto fp = fem::ystar_parameters();

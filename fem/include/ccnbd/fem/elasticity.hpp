@@ -48,6 +48,14 @@ struct SolverOptions
 {
   double rel_tol        = 1e-10; ///< CG stop: ||r|| <= rel_tol ||b||
   int    max_iterations = 4000;
+  // Trilinos ML (smoothed aggregation) settings; docs/fem-ystar.md "Speed" measures them.
+  int    amg_sweeps    = 2;    ///< Chebyshev smoother sweeps per level
+  double amg_threshold = 0.02; ///< aggregation drop threshold
+  /// Aggregate the three displacement DoFs of a node together ("PDE equations" = 3; used only
+  /// when the numbering is node-interleaved, which solve() checks): far fewer coarse DoFs.
+  bool   amg_nodal       = true;
+  double amg_damping     = 4.0 / 3.0; ///< prolongator smoothing factor (0: plain aggregation)
+  int    amg_coarse_size = 2000;      ///< direct solve below this size
 };
 
 /// Sizes, iteration counts and the time split of one solve [s].
@@ -55,6 +63,7 @@ struct SolveStats
 {
   std::size_t n_cells = 0, n_dofs = 0;
   int         iterations = 0, n_ranks = 1;
+  bool        amg_nodal  = false; ///< ML aggregated by node (3 DoFs) rather than by DoF
   bool        converged = false;
   double      residual  = 0;
   double      t_read = 0, t_setup = 0, t_assemble = 0, t_precondition = 0, t_solve = 0;
@@ -73,6 +82,9 @@ class ElasticModel
 public:
   /// Reads `msh_path` (MSH 4.1 ASCII, stream reader), refines it `n_refinements` times.
   ElasticModel(const std::string& msh_path, int degree = 2, int n_refinements = 0);
+  /// As above; `rank_local` = true builds the model on this MPI rank alone (MPI_COMM_SELF), so
+  /// that the ranks of a run can solve different problems at the same time.
+  ElasticModel(const std::string& msh_path, int degree, int n_refinements, bool rank_local);
   ~ElasticModel();
   ElasticModel(const ElasticModel&)            = delete;
   ElasticModel& operator=(const ElasticModel&) = delete;

@@ -27,6 +27,10 @@ namespace ccnbd::fem
 /// The FEM parameters of `ccnbd ystar`, declared once: sections material, platen, load, ystar,
 /// fem, rings.
 ParameterSet ystar_parameters();
+/// The mesh parameters (meshes::ccnbd_mesh_parameters) with the defaults of the Y* sweep:
+/// h_front 0.5 mm, h_global 8 mm, the cheapest level of the C-8 mesh study within 0.5 % of the
+/// finest (docs/fem-ystar.md, "Mesh study").
+ParameterSet ystar_mesh_parameters();
 
 struct AlphaPoint
 {
@@ -38,7 +42,8 @@ struct AlphaPoint
   int         iterations = 0;
   bool        converged  = false;
   double      t_mesh = 0, t_read = 0, t_setup = 0, t_assemble = 0, t_precondition = 0, t_solve = 0,
-         t_integrals = 0;
+         t_integrals = 0, t_total = 0; ///< wall seconds of the phases and of the whole solve
+  bool                          amg_nodal = false; ///< ML aggregated the 3 DoFs of a node
   std::vector<FrontPointResult> front;
   std::vector<std::string>      flags; ///< e.g. "front_too_short", "rings_disagree"
 };
@@ -61,6 +66,8 @@ struct YstarResult
   std::string                parameters_text; ///< the used parameters (both sets)
   std::string                vtu_path;        ///< written at alpha_m (energy), if requested
   double                     wall_s = 0;
+  double                     t_vtu  = 0; ///< the extra solve at alpha_m and the VTU [s]
+  bool                       alpha_parallel = false; ///< MPI ranks solved different alphas
 };
 
 /// Runs the sweep. `workdir` receives the meshes; `vtu_path` ("" = none) the solution at alpha_m.
