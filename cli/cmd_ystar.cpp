@@ -1,6 +1,7 @@
 // ccnbd ystar: Y*(alpha) and Y*_min by FEM under the straight-through crack assumption, for the
 // specimens of a specimen file (fem/include/ccnbd/fem/ystar.hpp), with an optional mesh study.
 #include "commands.hpp"
+#include "front_commands.hpp"
 
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/log.hpp"
@@ -75,7 +76,7 @@ void add_ystar(CLI::App& app, Common& common)
 {
   struct Options
   {
-    std::string              specimens, specimen, out, params, mesh_params;
+    std::string              specimens, specimen, out, params, mesh_params, front;
     std::vector<std::string> sets;
     bool                     convergence = false, no_vtu = false;
     int                      levels = 5;
@@ -103,13 +104,28 @@ void add_ystar(CLI::App& app, Common& common)
   cmd->add_option("--levels", opt->levels, "levels of the mesh study (>= 2)")
       ->check(CLI::Range(2, 8));
   cmd->add_flag("--no-vtu", opt->no_vtu, "skip the VTU at alpha_m (one solve less)");
+  cmd->add_option("--front",
+                  opt->front,
+                  "Y* of one curved front polyline (CSV x_m,z_m) instead of the STCA sweep: the "
+                  "same as `ccnbd front ystar` (needs --specimen)")
+      ->check(CLI::ExistingFile);
   cmd->callback(
       [opt, &common]
       {
+        if (!opt->front.empty())
+        {
+          if (opt->specimen.empty())
+            throw InputError("--front: needs --specimen (one specimen per front)");
+          run_front_ystar(FrontArgs{opt->specimens, opt->specimen, opt->out, opt->params,
+                                    opt->mesh_params, opt->sets},
+                          opt->front,
+                          common.command_line);
+          return;
+        }
         fem::ensure_mpi();
         const bool   root = fem::mpi_rank() == 0;
         ParameterSet fp   = fem::ystar_parameters();
-        ParameterSet mp   = meshes::ccnbd_mesh_parameters();
+        ParameterSet mp   = fem::ystar_mesh_parameters();
         if (!opt->params.empty())
           fp.parse_file(opt->params);
         if (!opt->mesh_params.empty())

@@ -1,0 +1,124 @@
+// The iso-K crack front (issue 7, item 3): the front along which K is uniform, the shape that
+// LEFM says a planar crack grows to, computed by FEM alone. At a prescribed crack area the front
+// nodes are moved along the in-plane front normal by
+//   delta_i = gain * (4 L / pi) * w(u_i) / n + s,   w = smooth fit of (K(s)/K_mean)^n - 1,
+// with s the uniform shift that keeps the area, and the model is remeshed and solved again,
+// until max |K_fit/K_mean - 1| over the interior front points is below the tolerance. The gain
+// 4L/pi is the Newton step of the longest front mode of a half-plane crack (Rice 1985,
+// J. Appl. Mech. 52, 571: dK/K = -|k| da / 2 for a front wavenumber k, lowest k = pi/(2L) for a
+// front of length L with one symmetric and one free end); w is a least-squares polynomial in
+// the normalised arc length (degree isok.fit_degree), which filters the point-to-point noise of
+// the domain integrals (shorter modes would be amplified by the Newton gain).
+// A family over a sequence of crack areas gives Y*(area) of the iso-K fronts and Y*_min,iso.
+#pragma once
+
+#include "ccnbd/fem/curved_front.hpp"
+#include "ccnbd/fem/ystar.hpp"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ccnbd::fem
+{
+struct IsoKOptions
+{
+  double exponent       = 2;    ///< n in (K/K_mean)^n
+  double gain           = 0.5;  ///< fraction of the Newton step of the longest mode
+  int    max_iterations = 6;    ///< FEM solves per crack area
+  double tolerance      = 0.02; ///< max |K_fit/K_mean - 1| over interior points for convergence
+  int    fit_degree     = 2;    ///< polynomial degree of the smoothed K(s)
+  int    nodes          = 9;    ///< front polyline nodes (equally spaced in arc length)
+};
+
+/// K along a front as one FEM evaluation sees it.
+struct KProfile
+{
+  std::vector<Point2> x;   ///< domain-integral points (x, z) [m]
+  std::vector<double> K;   ///< K_J at each point [Pa m^0.5]
+  std::vector<bool>   end; ///< end points (excluded from the fit and the residual)
+  double              K_mean = 0;
+};
+
+/// What the iteration needs to know of a specimen: K of a front, the crack area of a front and
+/// the constraint that puts the end nodes back on their boundary curves.
+struct IsoKProblem
+{
+  std::function<KProfile(const std::vector<Point2>& nodes, const std::string& name)> evaluate;
+  std::function<double(const std::vector<Point2>& nodes)>                            area;
+  std::function<void(std::vector<Point2>& nodes)>                                    constrain;
+};
+
+struct IsoKIteration
+{
+  int                 iteration = 0;
+  double              area = 0, K_mean = 0;
+  double              residual_fit = 0, residual_raw = 0; ///< max |K/K_mean - 1| (fit, points)
+  std::vector<Point2> nodes;
+};
+
+struct IsoKFront
+{
+  double                     target_area = 0, area = 0;
+  std::vector<Point2>        nodes;      ///< the last front evaluated
+  std::vector<IsoKIteration> history;    ///< one per FEM solve
+  int                        iterations = 0;
+  double                     residual_fit = 0, residual_raw = 0;
+  bool                       converged = false;
+  bool                       stalled   = false; ///< stopped: residual did not fall for 2 steps
+  KProfile                   profile;    ///< K along `nodes`
+};
+
+/// Moves every node along the front normal by s so that area(nodes) = A (bisection on s).
+std::vector<Point2>
+shift_to_area(const IsoKProblem& p, const std::vector<Point2>& nodes, double A, double s_scale);
+/// The polyline resampled at n nodes equally spaced in arc length (ends kept).
+std::vector<Point2> resample_nodes(const std::vector<Point2>& nodes, int n);
+
+/// Relaxes `start` (any front) at crack area `target_area` towards uniform K.
+IsoKFront relax_iso_k(const IsoKProblem&         p,
+                      const std::vector<Point2>& start,
+                      double                     target_area,
+                      const IsoKOptions&         o,
+                      const std::string&         name);
+
+// ---- the CCNBD specimen (1/8 model: fronts symmetric about z = 0) ----------------------------
+
+/// Iteration options from a parameter set with section "isok" (isok_parameters()).
+ParameterSet isok_parameters(); ///< curved_front_parameters() plus section isok
+IsoKOptions  isok_options(const ParameterSet& p);
+
+struct IsoKFamilyMember
+{
+  double            alpha_equivalent = 0; ///< straight front of the same area: a/R
+  IsoKFront         front;
+  CurvedFrontResult result;               ///< the last solve (Y*, K along the front)
+  CurvedFrontResult stca;                 ///< the straight front of the same area, same mesh level
+};
+
+struct IsoKFamily
+{
+  std::vector<IsoKFamilyMember> members;
+  FittedMinimum                 iso_min, stca_min; ///< over alpha_equivalent (ystar.hpp fit)
+  double                        area_at_iso_min = 0; ///< ligament area of the iso-K minimum [m^2]
+  int                           solves = 0, not_converged = 0;
+  double                        wall_s = 0;
+};
+
+/// The K-problem of the CCNBD 1/8 model (nodes from z = 0 to the upper saw-cut edge);
+/// `last` receives the result of every solve.
+IsoKProblem ccnbd_isok_problem(const CurvedFrontSetup& setup,
+                               std::shared_ptr<CurvedFrontResult> last);
+
+/// The iso-K family at the crack areas of straight fronts at `alphas` (a/R, increasing): the
+/// first starts from the straight front, each next one from the previous iso-K front shifted to
+/// the new area. with_stca: also the straight front of each area (the STCA on the same mesh).
+IsoKFamily compute_isok_family(const CurvedFrontSetup&    setup,
+                               const IsoKOptions&         o,
+                               const std::vector<double>& alphas,
+                               bool                       with_stca);
+
+nlohmann::json to_json(const IsoKFront& f);
+nlohmann::json to_json(const IsoKFamily& f);
+} // namespace ccnbd::fem

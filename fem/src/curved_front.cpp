@@ -1,0 +1,466 @@
+// Y* for a curved crack front (curved_front.hpp). Eq. 1 of the paper (ISRM 1995):
+// K_IC = P_max/(B sqrt(D)) Y*, so Y* = K B sqrt(D)/P; the front is any polyline in the ligament.
+#include "ccnbd/fem/curved_front.hpp"
+
+#include "ccnbd/core/error.hpp"
+#include "ccnbd/core/log.hpp"
+#include "ccnbd/fem/contact.hpp"
+#include "ccnbd/fem/ystar.hpp"
+#include "ccnbd/meshes/ccnbd_mesh.hpp"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace ccnbd::fem
+{
+namespace
+{
+double seconds_since(std::chrono::steady_clock::time_point t0)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double seg_distance(const Point2& p, const Point2& a, const Point2& b)
+{
+  const double dx = b[0] - a[0], dz = b[1] - a[1], L2 = dx * dx + dz * dz;
+  double       t  = L2 > 0 ? ((p[0] - a[0]) * dx + (p[1] - a[1]) * dz) / L2 : 0.0;
+  t               = std::clamp(t, 0.0, 1.0);
+  return std::hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dz);
+}
+
+double polyline_distance(const Point2& p, const std::vector<Point2>& f)
+{
+  double d = 1e300;
+  for (std::size_t i = 0; i + 1 < f.size(); ++i)
+    d = std::min(d, seg_distance(p, f[i], f[i + 1]));
+  return d;
+}
+
+/// Point at normalised arc length u in [0, 1] of a polyline.
+Point2 at_arc(const std::vector<Point2>& f, double u)
+{
+  double L = 0;
+  for (std::size_t i = 0; i + 1 < f.size(); ++i)
+    L += std::hypot(f[i + 1][0] - f[i][0], f[i + 1][1] - f[i][1]);
+  double target = u * L, s = 0;
+  for (std::size_t i = 0; i + 1 < f.size(); ++i)
+  {
+    const double l = std::hypot(f[i + 1][0] - f[i][0], f[i + 1][1] - f[i][1]);
+    if (s + l >= target || i + 2 == f.size())
+    {
+      const double t = l > 0 ? std::clamp((target - s) / l, 0.0, 1.0) : 0.0;
+      return {f[i][0] + t * (f[i + 1][0] - f[i][0]), f[i][1] + t * (f[i + 1][1] - f[i][1])};
+    }
+    s += l;
+  }
+  return f.back();
+}
+
+/// The z >= 0 half of a front that crosses z = 0 (from the crossing up), and the z <= 0 half
+/// mirrored (from the crossing down, z -> -z). Empty if it does not cross.
+std::pair<std::vector<Point2>, std::vector<Point2>> halves(const std::vector<Point2>& f)
+{
+  for (std::size_t i = 0; i + 1 < f.size(); ++i)
+    if (f[i][1] <= 0 && f[i + 1][1] > 0)
+    {
+      const double t = -f[i][1] / (f[i + 1][1] - f[i][1]);
+      const Point2 c{f[i][0] + t * (f[i + 1][0] - f[i][0]), 0.0};
+      std::vector<Point2> up{c}, down{c};
+      for (std::size_t k = i + 1; k < f.size(); ++k)
+        up.push_back(f[k]);
+      for (std::size_t k = i + 1; k-- > 0;)
+        if (f[k][1] < 0)
+          down.push_back({f[k][0], -f[k][1]});
+      return {up, down};
+    }
+  return {};
+}
+
+double load_fraction(meshes::Model m)
+{
+  return m == meshes::Model::eighth ? 0.25 : m == meshes::Model::quarter ? 0.5 : 1.0;
+}
+} // namespace
+
+ParameterSet curved_front_parameters()
+{
+  ParameterSet p = ystar_parameters();
+  p.declare_text("front.model",
+                 "auto",
+                 {"auto", "eighth", "quarter"},
+                 "reduced model for a front: auto = eighth (1/8, mean of the two halves) when the "
+                 "front is symmetric about z = 0 within front.symmetry_tol, else quarter (1/4)");
+  p.declare_real("front.symmetry_tol",
+                 0.3e-3,
+                 Range{0, 1, true, true},
+                 "m",
+                 "largest distance of the mirrored front (z -> -z) from the front for the 1/8 model");
+  p.declare_integer("front.min_points",
+                    2,
+                    Range::closed(2, 200),
+                    "least number of domain-integral points along the model's front (more than "
+                    "front_point_count gives, spacing < 3 h_front, biases the point values)");
+  return p;
+}
+
+FrontEvaluation evaluate_front(const meshes::MeshInfo& info,
+                               const Material&         mat,
+                               const Load&             load,
+                               int                     degree,
+                               double                  ring_c,
+                               int                     n_rings,
+                               double                  ring_tolerance,
+                               const SolverOptions&    so,
+                               int                     min_points)
+{
+  const auto      t0 = std::chrono::steady_clock::now();
+  FrontEvaluation e;
+  if (info.fronts.empty() || info.fronts[0].size() < 2)
+    throw InputError("front evaluation: mesh " + info.msh_path + " has no front polyline");
+  ElasticModel model(info.msh_path, degree, 0);
+  e.stats = model.solve(mat, load, so);
+  double L = 0;
+  for (std::size_t i = 0; i + 1 < info.fronts[0].size(); ++i)
+  {
+    const auto &a = info.fronts[0][i], &b = info.fronts[0][i + 1];
+    L += std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+  }
+  FrontOptions fo;
+  fo.points =
+    resample_polyline(info.fronts[0], std::max(min_points, front_point_count(L, info.h_front)));
+  fo.rings             = default_rings(ring_c, n_rings);
+  fo.half_space        = info.model != meshes::Model::full;
+  fo.ring_tolerance    = ring_tolerance;
+  const auto        r  = domain_integrals(model, mat, fo);
+  const std::size_t k0 = fo.rings.size() >= 3 ? 1 : 0;
+  for (std::size_t k = k0; k < fo.rings.size(); ++k)
+    e.int_J += r.integrated_J[k] / double(fo.rings.size() - k0);
+  e.points                 = r.points;
+  e.length                 = r.length;
+  e.U_model                = model.strain_energy();
+  e.any_rings_disagree     = r.any_rings_disagree;
+  e.any_reaches_load_patch = r.any_reaches_load_patch;
+  e.any_reaches_kerf       = r.any_reaches_kerf;
+  e.t_total                = seconds_since(t0);
+  return e;
+}
+
+CurvedFrontSetup curved_front_setup(const Specimen&     s,
+                                    const ParameterSet& fp,
+                                    const ParameterSet& mp,
+                                    const std::string&  workdir)
+{
+  CurvedFrontSetup c;
+  c.specimen    = s;
+  c.geometry    = meshes::ChevronGeometry::from_notch(s.R, s.B, s.a0(), s.a1());
+  c.mat         = Material{fp.real("material.E"), fp.real("material.nu")};
+  c.P           = fp.real("load.P") > 0 ? fp.real("load.P") : s.Pmax;
+  c.fem_params  = fp;
+  c.mesh_params = mp;
+  c.workdir     = workdir;
+  if (!(c.P > 0))
+    throw InputError("front: load.P = 0 and specimen " + s.name + " has no P_max");
+  const auto hc = hertz_line_contact(
+    c.P, s.R, s.B, c.mat.E, c.mat.nu, fp.real("platen.E"), fp.real("platen.nu"));
+  c.b_load = hc.half_width * fp.real("load.patch_scale");
+  c.scale  = s.B * std::sqrt(s.D()) / c.P;
+  std::filesystem::create_directories(workdir);
+  return c;
+}
+
+double cracked_ligament_area(const meshes::ChevronGeometry& g,
+                             meshes::Model                  model,
+                             const meshes::ClippedFront&    f)
+{
+  const auto outline = meshes::cracked_outline(g, model, &f);
+  return meshes::outline_area(outline, g.Rs) / meshes::side_count(model) - meshes::notch_area(g);
+}
+
+double straight_length_for_area(const meshes::ChevronGeometry& g, double A)
+{
+  double lo = g.a0, hi = g.a1;
+  for (int i = 0; i < 100; ++i)
+  {
+    const double m = 0.5 * (lo + hi);
+    (g.ligament_area(m) < A ? lo : hi) = m;
+  }
+  return 0.5 * (lo + hi);
+}
+
+CurvedFrontResult curved_front_ystar(const CurvedFrontSetup&    c,
+                                     const std::vector<Point2>& front_in,
+                                     const std::string&         name,
+                                     const std::string&         source)
+{
+  const auto        t0 = std::chrono::steady_clock::now();
+  const auto&       g  = c.geometry;
+  const auto&       fp = c.fem_params;
+  CurvedFrontResult r;
+  r.name   = name;
+  r.source = source;
+  r.P      = c.P;
+  if (front_in.size() < 2)
+    throw InputError(source + ": a front needs at least 2 points (has " +
+                     std::to_string(front_in.size()) + ")");
+  const double tol_edge = 1e-4 * g.R;
+  const std::string choice = fp.text("front.model");
+  bool half_given = std::all_of(
+    front_in.begin(), front_in.end(), [](const Point2& p) { return p[1] >= 0; });
+  std::vector<Point2> mesh_front;
+  if (half_given)
+  {
+    // z >= 0 only: taken as the upper half of a front symmetric about z = 0
+    const auto cl = meshes::clip_front(g, meshes::Model::eighth, front_in, tol_edge, source);
+    r.front       = cl.points;
+    r.model       = choice == "quarter" ? meshes::Model::quarter : meshes::Model::eighth;
+    if (r.model == meshes::Model::eighth)
+      mesh_front = cl.points;
+    else
+    {
+      for (std::size_t k = cl.points.size(); k-- > 1;)
+        mesh_front.push_back({cl.points[k][0], -cl.points[k][1]});
+      mesh_front.insert(mesh_front.end(), cl.points.begin(), cl.points.end());
+    }
+    if (r.model == meshes::Model::quarter)
+      r.front = mesh_front;
+    else
+    {
+      std::vector<Point2> full;
+      for (std::size_t k = cl.points.size(); k-- > 1;)
+        full.push_back({cl.points[k][0], -cl.points[k][1]});
+      full.insert(full.end(), cl.points.begin(), cl.points.end());
+      r.front = full;
+    }
+  }
+  else
+  {
+    const auto cl = meshes::clip_front(g, meshes::Model::quarter, front_in, tol_edge, source);
+    r.front       = cl.points;
+    for (const auto& p : cl.points)
+      r.asymmetry = std::max(r.asymmetry, polyline_distance({p[0], -p[1]}, cl.points));
+    const bool sym = r.asymmetry <= fp.real("front.symmetry_tol");
+    r.model        = choice == "eighth"    ? meshes::Model::eighth
+                     : choice == "quarter" ? meshes::Model::quarter
+                     : sym                 ? meshes::Model::eighth
+                                           : meshes::Model::quarter;
+    if (r.model == meshes::Model::quarter)
+      mesh_front = cl.points;
+    else
+    {
+      // mean of the upper half and the mirrored lower half, at equal normalised arc length
+      auto [up, down] = halves(cl.points);
+      if (up.size() < 2 || down.size() < 2)
+        throw InputError(source + ": the front does not cross z = 0, so it has no 1/8 model");
+      const auto graph = [](const std::vector<Point2>& f)
+      {
+        for (std::size_t i = 0; i + 1 < f.size(); ++i)
+          if (!(f[i + 1][1] > f[i][1]))
+            return false;
+        return true;
+      };
+      if (graph(up) && graph(down))
+      {
+        // both halves are graphs x(z): the mean x at the union of their z values (up to the
+        // lower of the two end heights; the end goes back onto the edge below)
+        const auto x_at = [](const std::vector<Point2>& f, double z)
+        {
+          for (std::size_t i = 0; i + 1 < f.size(); ++i)
+            if (z <= f[i + 1][1])
+              return f[i][0] + (f[i + 1][0] - f[i][0]) * (z - f[i][1]) / (f[i + 1][1] - f[i][1]);
+          return f.back()[0];
+        };
+        const double        z_end = std::min(up.back()[1], down.back()[1]);
+        std::vector<double> zs;
+        for (const auto* h : {&up, &down})
+          for (const auto& q : *h)
+            if (q[1] < z_end)
+              zs.push_back(q[1]);
+        zs.push_back(z_end);
+        std::sort(zs.begin(), zs.end());
+        for (double z : zs)
+          if (mesh_front.empty() || z > mesh_front.back()[1] + 1e-9 * g.B)
+            mesh_front.push_back({0.5 * (x_at(up, z) + x_at(down, z)), z});
+      }
+      else
+      {
+        // mean of the two halves at equal normalised arc length
+        const int n = int(std::max<std::size_t>(std::max(up.size(), down.size()), 8));
+        for (int i = 0; i < n; ++i)
+        {
+          const double u = double(i) / (n - 1);
+          const Point2 a = at_arc(up, u), b = at_arc(down, u);
+          mesh_front.push_back({0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])});
+        }
+      }
+      if (mesh_front.size() < 2)
+        throw InputError(source + ": the symmetrised front has fewer than 2 points");
+      const std::size_t n = mesh_front.size();
+      mesh_front.front()[1] = 0;
+      // the end: the mean of two edge points lies off the (curved) edge; put it back on it
+      mesh_front.back() = extend_to_notch_edge(g, mesh_front[n - 2], mesh_front[n - 1]);
+      r.symmetrised     = true;
+    }
+  }
+  const auto checked = meshes::clip_front(g, r.model, mesh_front, tol_edge, source);
+  r.area_ligament    = cracked_ligament_area(g, r.model, checked);
+  r.alpha_equivalent = straight_length_for_area(g, r.area_ligament) / g.R;
+
+  auto req            = meshes::mesh_request(c.mesh_params, g);
+  req.model           = r.model;
+  req.crack           = meshes::CrackKind::polyline;
+  req.front           = checked.points;
+  req.front_source    = source;
+  req.load_half_width = c.b_load;
+  req.msh_path        = (std::filesystem::path(c.workdir) / (name + ".msh")).string();
+  const auto        tm = std::chrono::steady_clock::now();
+  meshes::MeshInfo  info;
+  if (mpi_rank() == 0)
+    info = meshes::generate_ccnbd_mesh(req);
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (mpi_rank() != 0)
+    info = meshes::read_mesh_info(meshes::sidecar_path(req.msh_path));
+  const double t_mesh = seconds_since(tm);
+
+  Load load;
+  load.profile    = Load::Profile::hertz;
+  load.force      = c.P * load_fraction(r.model);
+  load.half_width = c.b_load;
+  SolverOptions so;
+  so.rel_tol             = fp.real("fem.rel_tol");
+  so.max_iterations      = int(fp.integer("fem.max_iterations"));
+  const double ring_c    = fp.real("rings.size_over_h") * req.h_front;
+  r.eval                 = evaluate_front(info,
+                          c.mat,
+                          load,
+                          int(fp.integer("fem.degree")),
+                          ring_c,
+                          int(fp.integer("rings.n")),
+                          fp.real("rings.tolerance"),
+                          so,
+                          int(fp.integer("front.min_points")));
+  r.eval.t_mesh          = t_mesh;
+  r.E_prime              = c.mat.plane_strain_modulus();
+  r.patch_half_width     = c.b_load;
+  r.length               = r.eval.length;
+  r.G_avg                = r.eval.int_J / r.length;
+  r.K_mean               = std::sqrt(r.E_prime * std::max(r.G_avg, 0.0));
+  r.Y_energy             = c.scale * r.K_mean;
+  std::size_t imid       = 0;
+  double      wsum = 0, ksum = 0;
+  const auto& pts        = r.eval.points;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+  {
+    if (std::abs(pts[i].x[2]) < std::abs(pts[imid].x[2]))
+      imid = i;
+    wsum += pts[i].weight;
+    ksum += pts[i].weight * pts[i].K_I_avg;
+    if (!pts[i].end_point)
+      r.K_nonuniformity = std::max(r.K_nonuniformity, std::abs(pts[i].K_J / r.K_mean - 1));
+  }
+  r.Y_mid   = c.scale * pts[imid].K_J;
+  r.Y_meanK = c.scale * ksum / wsum;
+  const double r_max = default_rings(ring_c, int(fp.integer("rings.n"))).back().r_out;
+  if (r.length < r_max)
+    r.flags.push_back("front_too_short: model front length " + std::to_string(r.length * 1e3) +
+                      " mm < outer ring radius " + std::to_string(r_max * 1e3) + " mm");
+  if (r.eval.any_reaches_load_patch)
+    r.flags.push_back("domain_reaches_load_patch");
+  if (r.eval.any_reaches_kerf)
+    r.flags.push_back("domain_reaches_notch_walls");
+  if (r.eval.any_rings_disagree)
+    r.flags.push_back("rings_disagree");
+  if (!r.eval.stats.converged)
+    r.flags.push_back("solver_not_converged");
+  for (const auto& f : r.flags)
+    log::warning("front " + name + ": " + f);
+  r.wall_s = seconds_since(t0);
+  log::info("front " + name + " (" + meshes::to_string(r.model) + " model): Y*_G = " +
+            std::to_string(r.Y_energy) + ", area " + std::to_string(r.area_ligament * 1e6) +
+            " mm^2, " + std::to_string(r.eval.stats.n_dofs) + " DoFs, " +
+            std::to_string(r.wall_s) + " s");
+  return r;
+}
+
+Point2 extend_to_notch_edge(const meshes::ChevronGeometry& g, const Point2& from, const Point2& through)
+{
+  // phi > 0 inside the notch (x below the saw-cut edge), < 0 in the ligament
+  const auto   phi = [&](const Point2& p) { return g.notch_half_length(p[1]) - p[0]; };
+  const double dx = through[0] - from[0], dz = through[1] - from[1];
+  const auto   at = [&](double t) { return Point2{from[0] + t * dx, from[1] + t * dz}; };
+  if (!(phi(from) < 0))
+    throw GeometryError("front: point (" + std::to_string(from[0] * 1e3) + ", " +
+                        std::to_string(from[1] * 1e3) +
+                        ") mm next to the end is not inside the ligament");
+  double t_hi = 1;
+  while (phi(at(t_hi)) < 0)
+  {
+    t_hi *= 1.5;
+    if (std::abs(at(t_hi)[1]) >= 0.5 * g.B || t_hi > 1e3)
+      throw GeometryError("front: the end segment does not reach the saw-cut edge inside the "
+                          "faces |z| < B/2");
+  }
+  double t_lo = 0;
+  for (int i = 0; i < 80; ++i)
+  {
+    const double t = 0.5 * (t_lo + t_hi);
+    (phi(at(t)) < 0 ? t_lo : t_hi) = t;
+  }
+  return at(0.5 * (t_lo + t_hi));
+}
+
+nlohmann::json to_json(const CurvedFrontResult& r)
+{
+  nlohmann::json j = {{"name", r.name},
+                      {"source", r.source},
+                      {"model", meshes::to_string(r.model)},
+                      {"symmetrised", r.symmetrised},
+                      {"asymmetry_m", r.asymmetry},
+                      {"area_ligament_m2", r.area_ligament},
+                      {"alpha_equivalent", r.alpha_equivalent},
+                      {"Y_energy", r.Y_energy},
+                      {"Y_mid", r.Y_mid},
+                      {"Y_meanK", r.Y_meanK},
+                      {"K_mean_Pa_sqrt_m", r.K_mean},
+                      {"K_nonuniformity", r.K_nonuniformity},
+                      {"G_avg_J_per_m2", r.G_avg},
+                      {"front_length_model_m", r.length},
+                      {"P_N", r.P},
+                      {"dofs", r.eval.stats.n_dofs},
+                      {"iterations", r.eval.stats.iterations},
+                      {"converged", r.eval.stats.converged},
+                      {"flags", r.flags},
+                      {"wall_s",
+                       {{"total", r.wall_s},
+                        {"mesh", r.eval.t_mesh},
+                        {"read", r.eval.stats.t_read},
+                        {"setup", r.eval.stats.t_setup},
+                        {"assembly", r.eval.stats.t_assemble},
+                        {"amg_setup", r.eval.stats.t_precondition},
+                        {"solve", r.eval.stats.t_solve}}}};
+  for (const auto& p : r.front)
+    j["front_x_z_m"].push_back({p[0], p[1]});
+  return j;
+}
+
+std::string front_K_csv(const std::vector<CurvedFrontResult>& rs, double scale)
+{
+  std::ostringstream os;
+  os.precision(10);
+  os << "front,point,x_m,z_m,s_m,J_J_per_m2,K_J_Pa_sqrt_m,K_I_Pa_sqrt_m,Ystar_local,ring_spread,"
+        "end_point,on_free_surface,rings_disagree\n";
+  for (const auto& r : rs)
+    for (std::size_t i = 0; i < r.eval.points.size(); ++i)
+    {
+      const auto& f = r.eval.points[i];
+      os << r.name << "," << i << "," << f.x[0] << "," << f.x[2] << "," << f.s << "," << f.J_avg
+         << "," << f.K_J << "," << f.K_I_avg << "," << scale * f.K_J << "," << f.ring_spread << ","
+         << f.end_point << "," << f.on_free_surface << "," << f.rings_disagree << "\n";
+    }
+  return os.str();
+}
+} // namespace ccnbd::fem

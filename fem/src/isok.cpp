@@ -1,0 +1,432 @@
+// The iso-K front (isok.hpp): relaxation of a front towards uniform K at a fixed crack area,
+// with remeshing at every step, and the family over a sequence of crack areas.
+#include "ccnbd/fem/isok.hpp"
+
+#include "ccnbd/core/error.hpp"
+#include "ccnbd/core/log.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace ccnbd::fem
+{
+namespace
+{
+double seconds_since(std::chrono::steady_clock::time_point t0)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double length(const std::vector<Point2>& f)
+{
+  double L = 0;
+  for (std::size_t i = 0; i + 1 < f.size(); ++i)
+    L += std::hypot(f[i + 1][0] - f[i][0], f[i + 1][1] - f[i][1]);
+  return L;
+}
+
+/// In-plane unit normals (advance direction, away from the crack) at the nodes.
+std::vector<Point2> normals(const std::vector<Point2>& f)
+{
+  std::vector<Point2> d(f.size());
+  for (std::size_t i = 0; i < f.size(); ++i)
+  {
+    const auto&  a  = f[i == 0 ? 0 : i - 1];
+    const auto&  b  = f[i + 1 == f.size() ? i : i + 1];
+    const double tx = b[0] - a[0], tz = b[1] - a[1], l = std::hypot(tx, tz);
+    d[i]            = {tz / l, -tx / l};
+  }
+  return d;
+}
+
+/// Normalised arc length of the point of polyline f nearest p.
+double arc_position(const std::vector<Point2>& f, const Point2& p)
+{
+  double best = 1e300, u = 0, s = 0;
+  for (std::size_t i = 0; i + 1 < f.size(); ++i)
+  {
+    const double dx = f[i + 1][0] - f[i][0], dz = f[i + 1][1] - f[i][1], l2 = dx * dx + dz * dz;
+    const double t =
+      std::clamp(l2 > 0 ? ((p[0] - f[i][0]) * dx + (p[1] - f[i][1]) * dz) / l2 : 0.0, 0.0, 1.0);
+    const double d = std::hypot(p[0] - f[i][0] - t * dx, p[1] - f[i][1] - t * dz);
+    if (d < best)
+      best = d, u = s + t * std::sqrt(l2);
+    s += std::sqrt(l2);
+  }
+  return s > 0 ? u / s : 0;
+}
+
+/// Least-squares polynomial of degree <= deg through (u, w); returns the coefficients.
+std::vector<double> polyfit(const std::vector<double>& u, const std::vector<double>& w, int deg)
+{
+  deg = std::max(0, std::min<int>(deg, int(u.size()) - 1));
+  const int                        m = deg + 1;
+  std::vector<std::vector<double>> A(m, std::vector<double>(m + 1, 0.0));
+  for (std::size_t k = 0; k < u.size(); ++k)
+    for (int r = 0; r < m; ++r)
+    {
+      for (int c = 0; c < m; ++c)
+        A[r][c] += std::pow(u[k], r + c);
+      A[r][m] += std::pow(u[k], r) * w[k];
+    }
+  for (int c = 0; c < m; ++c)
+  {
+    int piv = c;
+    for (int r = c + 1; r < m; ++r)
+      if (std::abs(A[r][c]) > std::abs(A[piv][c]))
+        piv = r;
+    std::swap(A[c], A[piv]);
+    for (int r = 0; r < m; ++r)
+      if (r != c && A[c][c] != 0)
+      {
+        const double f = A[r][c] / A[c][c];
+        for (int k = c; k <= m; ++k)
+          A[r][k] -= f * A[c][k];
+      }
+  }
+  std::vector<double> c(m);
+  for (int r = 0; r < m; ++r)
+    c[r] = A[r][r] != 0 ? A[r][m] / A[r][r] : 0.0;
+  return c;
+}
+
+double polyval(const std::vector<double>& c, double u)
+{
+  double v = 0;
+  for (std::size_t k = c.size(); k-- > 0;)
+    v = v * u + c[k];
+  return v;
+}
+
+std::string num(double v, int p = 4)
+{
+  std::ostringstream os;
+  os << std::setprecision(p) << v;
+  return os.str();
+}
+} // namespace
+
+std::vector<Point2> resample_nodes(const std::vector<Point2>& f, int n)
+{
+  const double        L = length(f);
+  std::vector<Point2> out;
+  std::size_t         i = 0;
+  double              s = 0;
+  for (int k = 0; k < n; ++k)
+  {
+    const double target = L * k / (n - 1.0);
+    while (i + 2 < f.size() && s + std::hypot(f[i + 1][0] - f[i][0], f[i + 1][1] - f[i][1]) < target)
+    {
+      s += std::hypot(f[i + 1][0] - f[i][0], f[i + 1][1] - f[i][1]);
+      ++i;
+    }
+    const double l = std::hypot(f[i + 1][0] - f[i][0], f[i + 1][1] - f[i][1]);
+    const double t = l > 0 ? std::clamp((target - s) / l, 0.0, 1.0) : 0.0;
+    out.push_back({f[i][0] + t * (f[i + 1][0] - f[i][0]), f[i][1] + t * (f[i + 1][1] - f[i][1])});
+  }
+  out.front() = f.front();
+  out.back()  = f.back();
+  return out;
+}
+
+std::vector<Point2>
+shift_to_area(const IsoKProblem& p, const std::vector<Point2>& nodes, double A, double h)
+{
+  const auto d     = normals(nodes);
+  const auto moved = [&](double s)
+  {
+    auto f = nodes;
+    for (std::size_t i = 0; i < f.size(); ++i)
+      f[i] = {f[i][0] + s * d[i][0], f[i][1] + s * d[i][1]};
+    p.constrain(f);
+    return f;
+  };
+  const auto area_at = [&](double s) { return p.area(moved(s)); };
+  double     lo = 0, hi = 0;
+  const double a0 = area_at(0);
+  if (a0 < A)
+  {
+    hi = h;
+    while (area_at(hi) < A)
+    {
+      lo = hi;
+      hi *= 2;
+      if (hi > 1e3 * h)
+        throw InputError("iso-K: cannot reach the crack area " + num(A * 1e6) + " mm^2");
+    }
+  }
+  else
+  {
+    lo = -h;
+    while (area_at(lo) > A)
+    {
+      hi = lo;
+      lo *= 2;
+      if (lo < -1e3 * h)
+        throw InputError("iso-K: cannot reach the crack area " + num(A * 1e6) + " mm^2");
+    }
+  }
+  for (int k = 0; k < 60; ++k)
+  {
+    const double m = 0.5 * (lo + hi);
+    (area_at(m) < A ? lo : hi) = m;
+  }
+  return moved(0.5 * (lo + hi));
+}
+
+IsoKFront relax_iso_k(const IsoKProblem&         p,
+                      const std::vector<Point2>& start,
+                      double                     A,
+                      const IsoKOptions&         o,
+                      const std::string&         name)
+{
+  IsoKFront out;
+  out.target_area = A;
+  auto nodes      = resample_nodes(start, o.nodes);
+  p.constrain(nodes);
+  nodes = shift_to_area(p, nodes, A, 0.01 * length(nodes));
+  for (int it = 1; it <= o.max_iterations; ++it)
+  {
+    const auto prof = p.evaluate(nodes, name + "_it" + std::to_string(it));
+    std::vector<double> u, w;
+    double              r_raw = 0;
+    for (std::size_t j = 0; j < prof.x.size(); ++j)
+      if (!prof.end[j])
+      {
+        u.push_back(arc_position(nodes, prof.x[j]));
+        w.push_back(std::pow(prof.K[j] / prof.K_mean, o.exponent) - 1);
+        r_raw = std::max(r_raw, std::abs(prof.K[j] / prof.K_mean - 1));
+      }
+    if (u.empty())
+      throw InputError("iso-K " + name + ": no interior front point (front too short)");
+    const auto c     = polyfit(u, w, o.fit_degree);
+    double     r_fit = 0;
+    for (double uj : u)
+      r_fit = std::max(r_fit,
+                       std::abs(std::pow(std::max(1e-9, 1 + polyval(c, uj)), 1 / o.exponent) - 1));
+    IsoKIteration rec{it, p.area(nodes), prof.K_mean, r_fit, r_raw, nodes};
+    out.history.push_back(rec);
+    out.iterations   = it;
+    out.nodes        = nodes;
+    out.profile      = prof;
+    out.area         = rec.area;
+    out.residual_fit = r_fit;
+    out.residual_raw = r_raw;
+    log::info("iso-K " + name + ": iteration " + std::to_string(it) + ", area " +
+              num(rec.area * 1e6) + " mm^2, max |K_fit/K_mean - 1| = " + num(100 * r_fit, 3) +
+              " %, points " + num(100 * r_raw, 3) + " %");
+    if (r_fit <= o.tolerance)
+    {
+      out.converged = true;
+      break;
+    }
+    if (it == o.max_iterations)
+      break;
+    if (it >= 3 && r_fit > 0.95 * out.history[it - 2].residual_fit &&
+        r_fit > 0.95 * out.history[it - 3].residual_fit)
+    {
+      out.stalled = true; // two steps without progress: more solves would not help
+      break;
+    }
+    const double L    = length(nodes);
+    const auto   d    = normals(nodes);
+    auto         next = nodes;
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+    {
+      const double ui = double(i) / (nodes.size() - 1);
+      const double di = o.gain * (4 * L / M_PI) * polyval(c, ui) / o.exponent;
+      next[i]         = {nodes[i][0] + di * d[i][0], nodes[i][1] + di * d[i][1]};
+    }
+    p.constrain(next);
+    next = resample_nodes(next, o.nodes);
+    p.constrain(next);
+    nodes = shift_to_area(p, next, A, 0.01 * L);
+  }
+  if (!out.converged)
+    log::warning("iso-K " + name + ": not converged after " + std::to_string(out.iterations) +
+                 " solves" + (out.stalled ? " (stalled)" : "") + "; residual non-uniformity of K " + num(100 * out.residual_fit, 3) +
+                 " % (fit), " + num(100 * out.residual_raw, 3) + " % (points), tolerance " +
+                 num(100 * o.tolerance, 3) + " %");
+  return out;
+}
+
+ParameterSet isok_parameters()
+{
+  ParameterSet p = curved_front_parameters();
+  const IsoKOptions d;
+  p.declare_real("isok.exponent", d.exponent, Range{0.5, 8, true, true}, "1",
+                 "n: the front advances in proportion to (K/K_mean)^n");
+  p.declare_real("isok.gain", d.gain, Range{0.05, 2, true, true}, "1",
+                 "fraction of the Newton step 4L/pi of the longest front mode (isok.hpp)");
+  p.declare_integer("isok.max_iterations", d.max_iterations, Range::closed(1, 50),
+                    "FEM solves per crack area; the front is flagged not converged after them");
+  p.declare_real("isok.tolerance", d.tolerance, Range{1e-4, 0.5, true, true}, "1",
+                 "convergence: max |K_fit/K_mean - 1| over the interior front points");
+  p.declare_integer("isok.fit_degree", d.fit_degree, Range::closed(0, 6),
+                    "degree of the polynomial that smooths (K/K_mean)^n - 1 along the front");
+  p.declare_integer("isok.nodes", d.nodes, Range::closed(3, 60),
+                    "front polyline nodes (1/8 model: z = 0 to the saw-cut edge)");
+  p.declare_integer("isok.n_areas", 6, Range::closed(1, 40),
+                    "crack areas of the family (straight-front alpha from isok.alpha_min to max)");
+  p.declare_real("isok.alpha_min", 0.42, Range::open(0, 1), "1",
+                 "first area: that of the straight front at this a/R");
+  p.declare_real("isok.alpha_max", 0.62, Range::open(0, 1), "1",
+                 "last area: that of the straight front at this a/R");
+  return p;
+}
+
+IsoKOptions isok_options(const ParameterSet& p)
+{
+  IsoKOptions o;
+  o.exponent       = p.real("isok.exponent");
+  o.gain           = p.real("isok.gain");
+  o.max_iterations = int(p.integer("isok.max_iterations"));
+  o.tolerance      = p.real("isok.tolerance");
+  o.fit_degree     = int(p.integer("isok.fit_degree"));
+  o.nodes          = int(p.integer("isok.nodes"));
+  return o;
+}
+
+IsoKProblem ccnbd_isok_problem(const CurvedFrontSetup& c, std::shared_ptr<CurvedFrontResult> last)
+{
+  IsoKProblem p;
+  const auto  g = c.geometry;
+  p.evaluate    = [&c, last](const std::vector<Point2>& nodes, const std::string& name)
+  {
+    *last = curved_front_ystar(c, nodes, name, "iso-K front " + name);
+    KProfile k;
+    for (const auto& q : last->eval.points)
+    {
+      k.x.push_back({q.x[0], q.x[2]});
+      k.K.push_back(q.K_J);
+      k.end.push_back(q.end_point);
+    }
+    k.K_mean = last->K_mean;
+    return k;
+  };
+  p.area = [g](const std::vector<Point2>& nodes)
+  {
+    meshes::ClippedFront f{nodes};
+    return cracked_ligament_area(g, meshes::Model::eighth, f);
+  };
+  p.constrain = [g](std::vector<Point2>& f)
+  {
+    f.front()[1] = 0;
+    const auto n = f.size();
+    f.back()     = extend_to_notch_edge(g, f[n - 2], f[n - 1]);
+  };
+  return p;
+}
+
+IsoKFamily compute_isok_family(const CurvedFrontSetup&    c,
+                               const IsoKOptions&         o,
+                               const std::vector<double>& alphas,
+                               bool                       with_stca)
+{
+  const auto t0   = std::chrono::steady_clock::now();
+  IsoKFamily fam;
+  auto       last = std::make_shared<CurvedFrontResult>();
+  // the fit of degree d needs d + 2 interior points at least (one more for the end point),
+  // even where the front is short and front_point_count would give fewer
+  CurvedFrontSetup cs  = c;
+  const long       np0 = cs.fem_params.integer("front.min_points");
+  cs.fem_params.set("front.min_points", std::to_string(std::max<long>(np0, o.fit_degree + 3)));
+  const auto prob = ccnbd_isok_problem(cs, last);
+  const auto& g   = c.geometry;
+  std::vector<Point2> prev;
+  for (std::size_t k = 0; k < alphas.size(); ++k)
+  {
+    const double a = alphas[k] * g.R;
+    if (!(a > g.a0 && a < g.a1))
+      throw InputError("iso-K: alpha = " + num(alphas[k]) + " must lie in (alpha0, alpha1) = (" +
+                       num(g.a0 / g.R) + ", " + num(g.a1 / g.R) + ")");
+    const double        A = g.ligament_area(a);
+    std::vector<Point2> straight;
+    const double        zb = g.ligament_half_width(a);
+    for (int i = 0; i < o.nodes; ++i)
+      straight.push_back({a, zb * i / (o.nodes - 1.0)});
+    std::ostringstream name;
+    name << "isok_alpha_" << std::fixed << std::setprecision(4) << alphas[k];
+    IsoKFamilyMember m;
+    m.alpha_equivalent = alphas[k];
+    m.front            = relax_iso_k(prob, prev.empty() ? straight : prev, A, o, name.str());
+    m.result           = *last;
+    fam.solves += m.front.iterations;
+    if (!m.front.converged)
+      ++fam.not_converged;
+    prev = m.front.nodes;
+    if (with_stca)
+    {
+      m.stca = curved_front_ystar(c, straight, name.str() + "_stca", "straight front");
+      ++fam.solves;
+    }
+    fam.members.push_back(m);
+  }
+  std::vector<double> al, yi, ys;
+  for (const auto& m : fam.members)
+  {
+    al.push_back(m.alpha_equivalent);
+    yi.push_back(m.result.Y_energy);
+    ys.push_back(m.stca.Y_energy);
+  }
+  fam.iso_min         = fit_minimum(al, yi, "iso-K energy");
+  fam.area_at_iso_min = g.ligament_area(fam.iso_min.alpha_m * g.R);
+  if (with_stca)
+    fam.stca_min = fit_minimum(al, ys, "STCA energy");
+  fam.wall_s = seconds_since(t0);
+  return fam;
+}
+
+nlohmann::json to_json(const IsoKFront& f)
+{
+  nlohmann::json j = {{"target_area_m2", f.target_area},
+                      {"area_m2", f.area},
+                      {"iterations", f.iterations},
+                      {"converged", f.converged},
+                      {"stalled", f.stalled},
+                      {"residual_nonuniformity_fit", f.residual_fit},
+                      {"residual_nonuniformity_points", f.residual_raw}};
+  for (const auto& h : f.history)
+    j["history"].push_back({{"iteration", h.iteration},
+                            {"area_m2", h.area},
+                            {"K_mean_Pa_sqrt_m", h.K_mean},
+                            {"residual_fit", h.residual_fit},
+                            {"residual_points", h.residual_raw}});
+  for (const auto& p : f.nodes)
+    j["nodes_x_z_m"].push_back({p[0], p[1]});
+  return j;
+}
+
+nlohmann::json to_json(const IsoKFamily& f)
+{
+  nlohmann::json j;
+  for (const auto& m : f.members)
+  {
+    nlohmann::json e = {{"alpha_equivalent", m.alpha_equivalent},
+                        {"iteration", to_json(m.front)},
+                        {"Y_energy", m.result.Y_energy},
+                        {"Y_mid", m.result.Y_mid},
+                        {"K_nonuniformity_points", m.result.K_nonuniformity},
+                        {"dofs", m.result.eval.stats.n_dofs}};
+    if (m.stca.Y_energy > 0)
+      e["stca"] = {{"Y_energy", m.stca.Y_energy},
+                   {"Y_mid", m.stca.Y_mid},
+                   {"K_nonuniformity_points", m.stca.K_nonuniformity}};
+    j["family"].push_back(e);
+  }
+  j["iso_min"] = {{"ymin", f.iso_min.ymin},
+                  {"alpha_equivalent_m", f.iso_min.alpha_m},
+                  {"area_m2", f.area_at_iso_min},
+                  {"fitted", f.iso_min.interior}};
+  if (!f.stca_min.definition.empty())
+    j["stca_min_same_mesh"] = {
+      {"ymin", f.stca_min.ymin}, {"alpha_m", f.stca_min.alpha_m}, {"fitted", f.stca_min.interior}};
+  j["solves"]        = f.solves;
+  j["not_converged"] = f.not_converged;
+  j["wall_s"]        = f.wall_s;
+  return j;
+}
+} // namespace ccnbd::fem

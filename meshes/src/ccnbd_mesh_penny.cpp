@@ -1,0 +1,203 @@
+// A planar crack with a polyline front in a cylinder (ccnbd_mesh_penny.hpp), gmsh/OCC, the same
+// recipe as the penny of validation_meshes.cpp: fragment the 1/8 cylinder with the crack
+// surface, tag the faces by position, refine at the front with Distance + Threshold fields.
+#include "ccnbd/meshes/ccnbd_mesh_penny.hpp"
+
+#include "ccnbd/core/error.hpp"
+#include "ccnbd/core/output.hpp"
+#include "ccnbd/meshes/gmsh_session.hpp"
+#include "ccnbd/meshes/mesh_info.hpp"
+
+#include <gmsh.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace ccnbd::meshes
+{
+namespace
+{
+namespace occ = gmsh::model::occ;
+
+bool inside_polygon(const std::vector<Point2>& poly, double x, double z)
+{
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+    if ((poly[i][1] > z) != (poly[j][1] > z) &&
+        x < (poly[j][0] - poly[i][0]) * (z - poly[i][1]) / (poly[j][1] - poly[i][1]) + poly[i][0])
+      in = !in;
+  return in;
+}
+
+double distance_to_polyline(const std::vector<Point2>& f, double x, double z)
+{
+  double d = 1e300;
+  for (std::size_t i = 0; i + 1 < f.size(); ++i)
+  {
+    const double dx = f[i + 1][0] - f[i][0], dz = f[i + 1][1] - f[i][1], l2 = dx * dx + dz * dz;
+    double t = l2 > 0 ? ((x - f[i][0]) * dx + (z - f[i][1]) * dz) / l2 : 0;
+    t        = std::max(0.0, std::min(1.0, t));
+    d        = std::min(d, std::hypot(x - f[i][0] - t * dx, z - f[i][1] - t * dz));
+  }
+  return d;
+}
+} // namespace
+
+MeshInfo make_penny_front_mesh(const PennyFrontSpec&      s0,
+                               const std::vector<Point2>& front,
+                               const std::string&         path)
+{
+  PennyFrontSpec s = s0;
+  const auto     bad = [](const std::string& w) { throw InputError("penny front mesh: " + w); };
+  if (front.size() < 2)
+    bad("the front needs at least 2 points");
+  if (std::abs(front.front()[1]) > 1e-12 || std::abs(front.back()[0]) > 1e-12)
+    bad("the front must start on z = 0 and end on x = 0");
+  double rmean = 0;
+  for (const auto& p : front)
+  {
+    const double r = std::hypot(p[0], p[1]);
+    if (p[0] < 0 || p[1] < 0 || r <= 0 || r >= 0.5 * s.Rc)
+      bad("front point (" + std::to_string(p[0]) + ", " + std::to_string(p[1]) +
+          ") m must lie in x, z >= 0 within radius Rc/2 = " + std::to_string(0.5 * s.Rc) + " m");
+    rmean += r / front.size();
+  }
+  for (std::size_t i = 0; i + 1 < front.size(); ++i)
+    if (std::atan2(front[i + 1][1], front[i + 1][0]) <= std::atan2(front[i][1], front[i][0]))
+      bad("the front must be star-shaped about the origin (polar angle increasing)");
+  if (s.h_front <= 0)
+    s.h_front = rmean / 16;
+  if (s.h_global <= 0)
+    s.h_global = s.Rc / 8;
+
+  const auto  t0 = std::chrono::steady_clock::now();
+  GmshModel   session("penny_front");
+  const int   cyl = occ::addCylinder(0, 0, 0, 0, s.H, 0, s.Rc);
+  const int   box = occ::addBox(0, 0, 0, 2 * s.Rc, 2 * s.H, 2 * s.Rc);
+  gmsh::vectorpair              ov, out;
+  std::vector<gmsh::vectorpair> ovv;
+  occ::intersect({{3, cyl}}, {{3, box}}, ov, ovv);
+  std::vector<int> pts{occ::addPoint(0, 0, 0)}, lines;
+  for (const auto& p : front)
+    pts.push_back(occ::addPoint(p[0], 0, p[1]));
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    lines.push_back(occ::addLine(pts[i], pts[(i + 1) % pts.size()]));
+  const int disk = occ::addPlaneSurface({occ::addCurveLoop(lines)});
+  occ::fragment(ov, {{2, disk}}, out, ovv);
+  occ::synchronize();
+
+  std::vector<Point2> poly{{0, 0}};
+  poly.insert(poly.end(), front.begin(), front.end());
+  const double     eps = 1e-5 * s.Rc;
+  gmsh::vectorpair surfaces, volumes, curves;
+  gmsh::model::getEntities(surfaces, 2);
+  for (const auto& [dim, tag] : surfaces)
+  {
+    std::vector<int> up, down;
+    gmsh::model::getAdjacencies(dim, tag, up, down);
+    if (up.empty())
+      occ::remove({{dim, tag}}, true);
+  }
+  occ::synchronize();
+  gmsh::model::getEntities(volumes, 3);
+  gmsh::model::getEntities(surfaces, 2);
+  gmsh::model::getEntities(curves, 1);
+  std::vector<int> vols;
+  for (const auto& v : volumes)
+    vols.push_back(v.second);
+  gmsh::model::addPhysicalGroup(3, vols, material_tag);
+  std::map<int, std::vector<int>> by_tag;
+  for (const auto& [dim, tag] : surfaces)
+  {
+    double b[6], c[3];
+    gmsh::model::getBoundingBox(dim, tag, b[0], b[1], b[2], b[3], b[4], b[5]);
+    occ::getCenterOfMass(dim, tag, c[0], c[1], c[2]);
+    int t = outer_surface;
+    if (b[4] - b[1] < eps && std::abs(b[1]) < eps)
+      t = inside_polygon(poly, c[0], c[2]) ? crack_face : ligament;
+    else if (b[3] - b[0] < eps && std::abs(b[0]) < eps)
+      t = symmetry_x;
+    else if (b[5] - b[2] < eps && std::abs(b[2]) < eps)
+      t = symmetry_z;
+    else if (b[4] - b[1] < eps && std::abs(b[1] - s.H) < eps)
+      t = load_patch;
+    by_tag[t].push_back(tag);
+  }
+  for (const auto& [phys, tags] : by_tag)
+    gmsh::model::addPhysicalGroup(2, tags, phys);
+  std::vector<double> front_curves;
+  std::vector<int>    front_tags;
+  for (const auto& [dim, tag] : curves)
+  {
+    std::vector<double> lo, hi, xyz;
+    gmsh::model::getParametrizationBounds(1, tag, lo, hi);
+    gmsh::model::getValue(1, tag, {0.5 * (lo[0] + hi[0])}, xyz);
+    if (std::abs(xyz[1]) < eps && xyz[0] > eps && xyz[2] > eps &&
+        distance_to_polyline(front, xyz[0], xyz[2]) < 1e-7 * s.Rc)
+    {
+      front_curves.push_back(tag);
+      front_tags.push_back(tag);
+    }
+  }
+  if (front_tags.empty())
+    bad("no front curve found (geometry error)");
+  gmsh::model::addPhysicalGroup(1, front_tags, front_curve_tag);
+  namespace field = gmsh::model::mesh::field;
+  field::add("Distance", 1);
+  field::setNumbers(1, "CurvesList", front_curves);
+  field::setNumber(1, "NumPointsPerCurve", 100);
+  field::add("Threshold", 2);
+  field::setNumber(2, "InField", 1);
+  field::setNumber(2, "SizeMin", s.h_front);
+  field::setNumber(2, "SizeMax", s.h_global);
+  field::setNumber(2, "DistMin", 0.25 * rmean);
+  field::setNumber(2, "DistMax", 2.0 * rmean);
+  field::setAsBackgroundMesh(2);
+  gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
+  gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
+  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
+  gmsh::option::setNumber("Mesh.MeshSizeMax", s.h_global);
+  gmsh::option::setNumber("Mesh.Algorithm3D", 1);
+  gmsh::option::setNumber("Mesh.ElementOrder", 1);
+  gmsh::model::mesh::generate(3);
+  std::vector<std::size_t> tets, tet_nodes, nodes;
+  std::vector<double>      coord, param;
+  gmsh::model::mesh::getElementsByType(4, tets, tet_nodes);
+  gmsh::model::mesh::getNodes(nodes, coord, param, -1, -1, false, false);
+  gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
+  gmsh::option::setNumber("Mesh.Binary", 0);
+  gmsh::option::setNumber("Mesh.SaveAll", 0);
+  const std::string tmp = path + ".tmp.msh";
+  gmsh::write(tmp);
+  std::ifstream     in(tmp);
+  std::stringstream text;
+  text << in.rdbuf();
+  in.close();
+  std::remove(tmp.c_str());
+  write_file_atomic(path, text.str());
+
+  MeshInfo info;
+  info.msh_path     = path;
+  info.model        = Model::eighth;
+  info.R            = s.Rc;
+  info.B            = 2 * s.H;
+  info.crack_length = rmean;
+  info.crack_kind   = "polyline";
+  info.h_front      = s.h_front;
+  info.h_global     = s.h_global;
+  std::vector<Point> f;
+  for (const auto& p : front)
+    f.push_back({p[0], 0.0, p[1]});
+  info.fronts            = {f};
+  info.n_tets            = tets.size();
+  info.n_nodes           = nodes.size();
+  info.generation_time_s =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  write_mesh_info(sidecar_path(path), info);
+  return info;
+}
+} // namespace ccnbd::meshes

@@ -1,0 +1,149 @@
+// The iso-K iteration (fem/isok.hpp) on the penny crack, where the answer is known: a circle has
+// uniform K = 2 sigma sqrt(a/pi) (Sneddon 1946), so the iteration must keep a circle while the
+// area grows, and must pull an elliptical front towards a circle. Coarse meshes (seconds each).
+#include "ccnbd/core/error.hpp"
+#include "ccnbd/fem/isok.hpp"
+#include "ccnbd/meshes/ccnbd_mesh_penny.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <unistd.h>
+
+using namespace ccnbd;
+
+namespace
+{
+const double a0 = 0.01, sigma = 1e6;
+
+std::string workdir()
+{
+  const auto d = std::filesystem::temp_directory_path() /
+                 ("ccnbd-test-isok-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(d);
+  return d.string();
+}
+
+fem::IsoKProblem penny_problem(int* solves)
+{
+  fem::IsoKProblem p;
+  p.evaluate = [solves](const std::vector<fem::Point2>& nodes, const std::string& name)
+  {
+    meshes::PennyFrontSpec spec; // h_front = mean radius / 16 (the validation's level 0)
+    const auto info = meshes::make_penny_front_mesh(spec, nodes, workdir() + "/" + name + ".msh");
+    const fem::Material m{10e9, 0.25};
+    fem::Load           load;
+    load.pressure = -sigma;
+    const auto e =
+      fem::evaluate_front(info, m, load, 2, 0.08 * info.crack_length, 4, 0.02, {}, 2);
+    ++*solves;
+    fem::KProfile k;
+    for (const auto& q : e.points)
+    {
+      k.x.push_back({q.x[0], q.x[2]});
+      k.K.push_back(q.K_J);
+      k.end.push_back(q.end_point); // both ends lie on symmetry planes: normally false
+    }
+    k.K_mean = std::sqrt(m.plane_strain_modulus() * e.int_J / e.length);
+    return k;
+  };
+  p.area = [](const std::vector<fem::Point2>& f)
+  {
+    double s = 0; // shoelace over origin + front
+    for (std::size_t i = 0; i + 1 < f.size(); ++i)
+      s += f[i][0] * f[i + 1][1] - f[i + 1][0] * f[i][1];
+    return 0.5 * s;
+  };
+  p.constrain = [](std::vector<fem::Point2>& f)
+  {
+    f.front()[1] = 0;
+    f.back()[0]  = 0;
+  };
+  return p;
+}
+
+std::vector<fem::Point2> ellipse(double ax, double az, int n)
+{
+  std::vector<fem::Point2> f;
+  for (int i = 0; i < n; ++i)
+  {
+    const double t = 0.5 * M_PI * i / (n - 1.0);
+    f.push_back({ax * std::cos(t), az * std::sin(t)});
+  }
+  f.front()[1] = 0;
+  f.back()[0]  = 0;
+  return f;
+}
+
+double radius_spread(const std::vector<fem::Point2>& f)
+{
+  double lo = 1e300, hi = 0, mean = 0;
+  for (const auto& p : f)
+  {
+    const double r = std::hypot(p[0], p[1]);
+    lo = std::min(lo, r), hi = std::max(hi, r), mean += r / f.size();
+  }
+  return (hi - lo) / mean;
+}
+} // namespace
+
+TEST(IsoK, PennyCrackStaysACircleWhileItGrows)
+{
+  int  solves = 0;
+  auto p      = penny_problem(&solves);
+  fem::IsoKOptions o;
+  o.nodes          = 9;
+  o.max_iterations = 2;     // two solves: one update of the shape is checked
+  o.tolerance      = 1e-4; // never met at this mesh: the update always runs
+  const auto   start  = ellipse(a0, a0, o.nodes);
+  const double A      = p.area(start) * 1.2 * 1.2; // radius 1.2 a0
+  const auto   f      = fem::relax_iso_k(p, start, A, o, "grow");
+  EXPECT_EQ(solves, 2);
+  EXPECT_FALSE(f.converged);
+  EXPECT_NEAR(f.area / A, 1.0, 1e-6);
+  std::cout << "radius spread " << radius_spread(f.nodes) << ", residual " << f.residual_fit
+            << " (fit) " << f.residual_raw << " (points)\n";
+  EXPECT_LT(radius_spread(f.nodes), 0.01); // still a circle within 1 %
+  // the circle's K: Sneddon, within the validation's tolerance for K from J at level 0
+  double r = 0;
+  for (const auto& q : f.nodes)
+    r += std::hypot(q[0], q[1]) / f.nodes.size();
+  EXPECT_NEAR(f.profile.K_mean / (2 * sigma * std::sqrt(r / M_PI)), 1.0, 0.01);
+  EXPECT_LT(f.residual_fit, 0.02);
+}
+
+TEST(IsoK, EllipticalFrontIsPulledTowardsACircle)
+{
+  int  solves = 0;
+  auto p      = penny_problem(&solves);
+  fem::IsoKOptions o;
+  o.nodes          = 9;
+  o.max_iterations = 3;
+  o.tolerance      = 0.01;
+  const auto start = ellipse(1.15 * a0, a0 / 1.15, o.nodes);
+  const auto f     = fem::relax_iso_k(p, start, p.area(start), o, "ellipse");
+  ASSERT_GE(f.history.size(), 2u);
+  std::cout << "radius spread " << radius_spread(start) << " -> " << radius_spread(f.nodes)
+            << "; residual " << f.history.front().residual_fit << " -> " << f.residual_fit << "\n";
+  EXPECT_GT(f.history.front().residual_fit, 0.05); // an ellipse 1.15:1/1.15 has non-uniform K
+  EXPECT_LT(f.residual_fit, 0.5 * f.history.front().residual_fit);
+  EXPECT_LT(radius_spread(f.nodes), 0.5 * radius_spread(start));
+}
+
+TEST(IsoK, ShiftToAreaAndResampleKeepTheEnds)
+{
+  int        solves = 0;
+  const auto p      = penny_problem(&solves);
+  const auto c      = ellipse(a0, a0, 9);
+  const auto s      = fem::shift_to_area(p, c, 2 * p.area(c), 1e-4);
+  EXPECT_NEAR(p.area(s) / (2 * p.area(c)), 1.0, 1e-8);
+  EXPECT_NEAR(std::hypot(s[4][0], s[4][1]) / a0, std::sqrt(2.0), 0.01);
+  const auto r = fem::resample_nodes(s, 5);
+  EXPECT_EQ(r.size(), 5u);
+  EXPECT_DOUBLE_EQ(r.front()[0], s.front()[0]);
+  EXPECT_DOUBLE_EQ(r.back()[1], s.back()[1]);
+  EXPECT_EQ(solves, 0);
+  EXPECT_THROW(meshes::make_penny_front_mesh({}, {{0.06, 0.0}, {0.0, 0.06}}, workdir() + "/x.msh"),
+               InputError); // beyond Rc/2
+}
