@@ -1,0 +1,80 @@
+// The cohesive-crack model of the whole CCNBD test (issue 8): 1/8 model with the notch alone
+// (ligament = the whole uncut crack plane, tag 11), rigid flat platen on the Hertz patch,
+// load-displacement through the peak into the post-peak, crack fronts, energy books; the inverse
+// problem G_c(P_max) and K_IC,CZM = sqrt(G_c E/(1 - nu^2)). docs/cohesive.md.
+#pragma once
+
+#include "ccnbd/core/params.hpp"
+#include "ccnbd/core/specimen.hpp"
+#include "ccnbd/fem/cohesive.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace ccnbd::fem
+{
+/// Every parameter of `ccnbd cohesive` except the mesh (section [mesh], ccnbd_mesh_parameters):
+/// material, cohesive law, elements, control, stop rules, inverse problem, fronts.
+ParameterSet cohesive_parameters();
+
+struct CohesiveFront
+{
+  int                                step = 0;
+  double                             P    = 0;  ///< [N]
+  std::vector<std::array<double, 2>> xz;        ///< (x, z) [m], z = 0 .. B/2
+  std::vector<bool>                  on_notch;  ///< the point lies on the saw-cut edge
+};
+
+struct CcnbdCohesiveResult
+{
+  Specimen       specimen;
+  double         E = 0, nu = 0;
+  CohesiveLaw    law;
+  CohesiveResult run;
+  double         patch_half_width = 0; ///< Hertz b at the specimen's P_max [m]
+  double         notch_area = 0;       ///< full specimen [m^2]
+  std::vector<CohesiveFront>  fronts;  ///< one per step
+  std::vector<LigamentPoint>  zone;    ///< ligament state at the last step
+  std::vector<LigamentPoint>  zone_at_peak;
+  std::string    mesh_path, parameters_text;
+  double         t_mesh = 0;
+};
+
+/// Meshes the specimen (notch alone, parameters `mp`, written under `workdir`) and runs the
+/// model with the parameters `cp`. `G_c > 0` overrides cohesive.G_c; `stop_after_peak > 0`
+/// stops once P has fallen by that fraction below P_max (inverse problem). `vtu_path` non-empty:
+/// the final state as VTU.
+CcnbdCohesiveResult run_ccnbd_cohesive(const Specimen& s, const ParameterSet& cp,
+                                       const ParameterSet& mp, const std::string& workdir,
+                                       const std::string& vtu_path = "", double G_c = 0,
+                                       double stop_after_peak = 0);
+
+/// The crack front: per z bin (n_bins over 0..B/2) the largest x where the opening has reached
+/// delta_c, or the saw-cut edge where nothing has.
+CohesiveFront crack_front(const std::vector<LigamentPoint>& pts, double B, double R, double a0,
+                          double a1, double delta_c, int n_bins);
+
+struct GcInverse
+{
+  double G_c = 0, K_IC = 0, P_target = 0, P_achieved = 0;
+  bool   converged = false;
+  int    evaluations = 0;
+  std::vector<std::array<double, 2>> history; ///< (G_c, P_max) of every forward run
+  CcnbdCohesiveResult last;                   ///< the forward run at the final G_c
+};
+
+/// Finds G_c (sigma_t, E, nu fixed) whose P_max equals `P_target` (secant iteration on
+/// log P_max(log G_c), started from the LEFM scaling G ~ P^2), to inverse.rel_tol.
+GcInverse find_gc_for_pmax(const Specimen& s, double P_target, const ParameterSet& cp,
+                           const ParameterSet& mp, const std::string& workdir);
+
+nlohmann::json to_json(const CcnbdCohesiveResult& r);
+/// load_displacement.csv, energy.csv, fronts.csv, cohesive_zone.csv contents.
+std::string load_displacement_csv(const CcnbdCohesiveResult& r);
+std::string energy_csv(const CcnbdCohesiveResult& r);
+std::string fronts_csv(const CcnbdCohesiveResult& r);
+std::string zone_csv(const std::vector<LigamentPoint>& zone);
+} // namespace ccnbd::fem
