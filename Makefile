@@ -26,6 +26,7 @@ report: build
 	$(CCNBD) geometry --specimens data/dazhou-ccnbd.csv --json $(OUT)/geometry.json
 	$(CCNBD) kic --specimens data/dazhou-ccnbd.csv --json $(OUT)/kic.json
 	$(CCNBD) dem material --material data/materials/dazhou-sandstone-table2.toml --out $(OUT)/dem-material.toml
+	@if command -v python3 > /dev/null; then python3 tests/cli/check_report.py $(OUT); fi
 	@echo "report: results in $(OUT)/"
 
 clean:

@@ -1,19 +1,21 @@
-// ccnbd report: the comparison report for a set of CCNBD specimens.
+// ccnbd report: the comparison report for a set of CCNBD specimens (issue 9, docs/report.md).
 #include "commands.hpp"
 
+#include "ccnbd/compare/figures.hpp"
 #include "ccnbd/compare/gmethod_run.hpp"
 #include "ccnbd/compare/kic.hpp"
 #include "ccnbd/compare/report.hpp"
-#include "ccnbd/core/output.hpp"
-#include "ccnbd/core/version.hpp"
-#include "ccnbd/dem/run.hpp"
-#include "ccnbd/fem/elasticity.hpp"
-#include "ccnbd/fem/ystar.hpp"
-#include "ccnbd/meshes/ccnbd_mesh.hpp"
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/log.hpp"
 #include "ccnbd/core/numbers.hpp"
+#include "ccnbd/core/output.hpp"
 #include "ccnbd/core/reference.hpp"
+#include "ccnbd/core/version.hpp"
+#include "ccnbd/dem/run.hpp"
+#include "ccnbd/fem/contact.hpp"
+#include "ccnbd/fem/elasticity.hpp"
+#include "ccnbd/fem/ystar.hpp"
+#include "ccnbd/meshes/ccnbd_mesh.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -24,22 +26,7 @@ namespace ccnbd::cli
 {
 namespace
 {
-// A method of the comparison that this build cannot run yet: its cells say so, with the reason.
-compare::Method pending(const std::string& key, const std::string& label, const std::string& why,
-                        const std::string& paper_key = "")
-{
-  compare::Method m;
-  m.key       = key;
-  m.label     = label;
-  m.source    = why;
-  m.paper_key = paper_key;
-  m.run       = [why](const Specimen&) {
-    compare::MethodResult r;
-    r.reason = why;
-    return r;
-  };
-  return m;
-}
+namespace fs = std::filesystem;
 
 // FNV-1a, for cache keys: the same inputs give the same folder name.
 std::string fnv1a(const std::string& text)
@@ -52,139 +39,271 @@ std::string fnv1a(const std::string& text)
   return b;
 }
 
+std::string specimen_row(const Specimen& s)
+{
+  std::ostringstream row;
+  row.precision(17);
+  row << s.R << s.B << s.alpha0 << s.alpha1 << s.Pmax;
+  return row.str();
+}
+
+std::string num(double v)
+{
+  std::ostringstream os;
+  os.precision(4);
+  os << v;
+  return os.str();
+}
+
+// Existing files of a run folder, by the roles the report's figures read (report.hpp).
+void add_artifacts(compare::MethodResult& r, const std::string& dir,
+                   const std::vector<std::pair<std::string, std::string>>& roles)
+{
+  for (const auto& [role, file] : roles)
+    if (fs::exists(dir + "/" + file))
+      r.artifacts[role] = dir + "/" + file;
+}
+
+// The checks of a DEM run's summary.json that the stability section reports.
+void dem_flags(compare::MethodResult& r, const nlohmann::json& summary, const Specimen& s,
+               const std::string& path)
+{
+  const double imb = summary.value("energy", nlohmann::json::object())
+                       .value("imbalance_over_E_w_worst", 0.0);
+  if (imb > 0.02)
+    r.flag("energy imbalance", path + ": energy books close only to " + num(100 * imb) +
+                                 " % of the boundary work (> 2 %)");
+  const double dt = summary.value("time_step_s", 0.0), dtc = summary.value("critical_time_step_s", 0.0);
+  if (dt > 0 && dtc > 0 && dt > dtc)
+    r.flag("unstable DEM step", path + ": time step " + num(dt) + " s above the critical " +
+                                  num(dtc) + " s");
+  const std::string stop = summary.value("stop_reason", std::string());
+  if (!stop.empty() && stop.find("post-peak") == std::string::npos)
+    r.flag("DEM stop", path + ": the run stopped before the post-peak criterion: " + stop);
+  const long events = summary.value("ae", nlohmann::json::object()).value("events_up_to_peak", -1L);
+  if (events >= 0 && events < 50)
+    r.flag("too few AE events", path + ": " + std::to_string(events) +
+                                  " AE events up to the peak (< 50)");
+  const double pmax = summary.value("peak_force_N", 0.0);
+  if (pmax > 0 && std::abs(pmax / s.Pmax - 1) > 0.1)
+    r.flag("uncalibrated material", path + ": DEM peak force " + num(pmax) +
+                                      " N differs from the test's " + num(s.Pmax) +
+                                      " N by more than 10 %");
+}
+
+// The G-method warning's kind, for the stability table's flag column.
+std::string gmethod_flag(const std::string& w)
+{
+  return w.find("R^2") != std::string::npos ? "poor R^2" :
+         w.find("events") != std::string::npos ? "too few AE events" :
+         w.find("area") != std::string::npos ? "fracture area" : "G-method";
+}
+
 // The DEM G-method (issues 4 and 6): the scene of the specimen (the given scene with the
 // specimen swapped in), run to post-peak, then `ccnbd gmethod` on its output. A run whose
-// inputs (scene text, specimen row, toolkit version) did not change is reused from the cache.
+// inputs (scene text, specimen row, toolkit version) did not change is reused from the cache;
+// --dem-run NAME=DIR takes an existing run instead.
 compare::Method dem_gmethod(const std::string& scene_path, const std::string& specimens_path,
-                            const std::string& cache_dir, double E, double nu,
-                            const std::string& elastic_source, int threads)
+                            double E, double nu, const std::string& elastic_source,
+                            std::map<std::string, std::string> given_runs)
 {
   compare::Method m;
   m.key       = "g_method";
   m.label     = "DEM G-method";
   m.paper_key = "g_method";
   m.source    = "ccnbd dem run " + scene_path + " (specimen swapped in), then ccnbd gmethod with E = " +
-             std::to_string(E / 1e9) + " GPa, nu = " + std::to_string(nu) + " (" + elastic_source +
-             ")";
-  m.run = [=](const Specimen& s) {
-    const std::string scene_text = read_text_file(scene_path, "DEM scene") + "\n[scene]\nspecimen = " + s.name +
-                                   "\nspecimens = " +
-                                   std::filesystem::absolute(specimens_path).string() + "\n";
-    std::ostringstream row;
-    row.precision(17);
-    row << s.R << s.B << s.alpha0 << s.alpha1 << s.Pmax;
-    const std::string key = fnv1a(scene_text + row.str() + version_string());
-    const std::string dir = cache_dir + "/dem-" + s.name + "-" + key;
-    const std::string summary_path = dir + "/summary.json";
+             num(E / 1e9) + " GPa, nu = " + num(nu) + " (" + elastic_source + ")";
+  for (const auto& [name, dir] : given_runs)
+    m.source += "; " + name + ": the given run " + dir;
+  m.run = [=](const Specimen& s, const compare::MethodContext& ctx) {
     compare::MethodResult r;
-    if (!std::filesystem::exists(summary_path))
+    std::string           dir;
+    if (const auto it = given_runs.find(s.name); it != given_runs.end())
     {
-      std::filesystem::create_directories(cache_dir);
-      const std::string scene_file = cache_dir + "/scene-" + s.name + "-" + key + ".toml";
-      write_file_atomic(scene_file, scene_text);
-      log::info("report: DEM run of " + s.name + " (" + scene_path + ")");
-      dem::RunOptions o;
-      o.out_dir = dir;
-      o.threads = threads;
-      dem::run_scene(scene_file, o);
+      dir      = it->second;
+      r.cached = true;
+      log::info("report: DEM run of " + s.name + " given: " + dir);
     }
     else
-      log::info("report: DEM run of " + s.name + " reused from " + dir);
-    const auto g = meshes::ChevronGeometry::from_notch(s.R, s.B, s.a0(), s.a1());
+    {
+      const std::string scene_text = read_text_file(scene_path, "DEM scene") +
+                                     "\n[scene]\nspecimen = " + s.name + "\nspecimens = " +
+                                     fs::absolute(specimens_path).string() + "\n";
+      const std::string key = fnv1a(scene_text + specimen_row(s) + version_string());
+      dir                   = ctx.cache_dir + "/dem-" + s.name + "-" + key;
+      const std::string scene_file = ctx.cache_dir + "/scene-" + s.name + "-" + key + ".toml";
+      r.artifacts["scene"]         = scene_file;
+      r.cached                     = fs::exists(dir + "/summary.json");
+      if (!r.cached)
+      {
+        fs::create_directories(ctx.cache_dir);
+        write_file_atomic(scene_file, scene_text);
+        log::info("report: DEM run of " + s.name + " (" + scene_path + ")");
+        dem::RunOptions o;
+        o.out_dir = dir;
+        o.threads = ctx.threads;
+        dem::run_scene(scene_file, o);
+      }
+      else
+        log::info("report: DEM run of " + s.name + " reused from " + dir);
+    }
+    const std::string summary_path = dir + "/summary.json";
+    const auto        summary = nlohmann::json::parse(read_text_file(summary_path, "DEM summary"));
+    r.seed           = summary.value("seed", -1L);
+    r.compute_wall_s = summary.value("wall_seconds", 0.0);
+    const auto g     = meshes::ChevronGeometry::from_notch(s.R, s.B, s.a0(), s.a1());
     compare::GMethodOptions go;
     go.E              = E;
     go.nu             = nu;
     go.elastic_source = elastic_source;
-    const auto gm = compare::run_gmethod(
+    const auto gm     = compare::run_gmethod(
       compare::read_ae_events(dir + "/ae_events.csv"),
-      compare::read_energy_samples(dir + "/energy.csv", dir + "/force_displacement.csv", go.subtract_damping), g, go);
-    compare::write_gmethod_outputs(gm, go, g, dir + "/gmethod", "ccnbd report");
+      compare::read_energy_samples(dir + "/energy.csv", dir + "/force_displacement.csv",
+                                   go.subtract_damping),
+      g, go);
+    // The G-method's files of a given run go to the report's folder, never into that run.
+    const std::string gdir = given_runs.count(s.name) ? ctx.out_dir + "/gmethod-" + s.name
+                                                      : dir + "/gmethod";
+    compare::write_gmethod_outputs(gm, go, g, gdir, "ccnbd report");
+    add_artifacts(r, dir,
+                  {{"run_dir", "."},
+                   {"parameters", "used_parameters.toml"},
+                   {"summary_json", "summary.json"},
+                   {"energy_csv", "energy.csv"},
+                   {"ae_events_csv", "ae_events.csv"},
+                   {"force_displacement_csv", "force_displacement.csv"}});
+    r.artifacts["run_dir"] = dir;
+    add_artifacts(r, gdir,
+                  {{"gmethod_json", "gmethod.json"},
+                   {"fronts_csv", "fronts.csv"},
+                   {"energy_area_csv", "energy_area.csv"},
+                   {"critical_front_csv", "critical_front.csv"}});
+    for (const auto& w : gm.warnings)
+      r.flag(gmethod_flag(w), gdir + "/gmethod.json: " + w);
+    dem_flags(r, summary, s, summary_path);
+    r.details = {{"run_dir", dir},
+                 {"G_J_per_m2", gm.regression.G_mean},
+                 {"G_sd_J_per_m2", gm.regression.G_sd},
+                 {"kic_plane_stress_Pa_sqrt_m", gm.kic_plane_stress},
+                 {"dem_peak_force_N", summary.value("peak_force_N", 0.0)},
+                 {"dem_summary", summary}};
     if (gm.regression.groups.empty())
     {
       r.reason = "G-method regression impossible: " +
                  (gm.warnings.empty() ? std::string("no groups") : gm.warnings.front());
       return r;
     }
-    std::ifstream in(summary_path);
-    const auto    summary = nlohmann::json::parse(in);
-    r.computed            = true;
-    r.kic                 = gm.kic_plane_strain;
-    r.flags               = gm.warnings;
-    const double pmax     = summary.value("peak_force_N", 0.0);
-    if (pmax > 0 && std::abs(pmax / s.Pmax - 1) > 0.1)
-      r.flags.push_back("DEM peak force " + std::to_string(pmax) + " N differs from the test's " +
-                        std::to_string(s.Pmax) + " N by more than 10 % (material not calibrated)");
-    r.details = {{"run_dir", dir},
-                 {"G_J_per_m2", gm.regression.G_mean},
-                 {"G_sd_J_per_m2", gm.regression.G_sd},
-                 {"kic_plane_stress_Pa_sqrt_m", gm.kic_plane_stress},
-                 {"dem_peak_force_N", pmax},
-                 {"dem_summary", summary}};
+    r.computed = true;
+    r.kic      = gm.kic_plane_strain;
     return r;
   };
   return m;
 }
 
+// The STCA result of a `ccnbd ystar` output folder (ystar.json, front_K.csv): Y*_min of the
+// energy definition, Eq. 1, and the flags of the crack lengths near alpha_m.
+compare::MethodResult stca_from_dir(const Specimen& s, const std::string& dir)
+{
+  const std::string path = dir + "/ystar.json";
+  const auto        j    = nlohmann::json::parse(read_text_file(path, "FEM Y* result"));
+  const auto&       e    = j.at("minima").at("energy");
+  compare::MethodResult res;
+  res.computed       = true;
+  res.ystar          = e.at("ymin").get<double>();
+  res.kic            = compare::kic_from_ystar(s.Pmax, s.B, s.D(), res.ystar);
+  res.compute_wall_s = j.value("wall_s", 0.0);
+  const double am    = e.at("alpha_m").get<double>();
+  if (!e.value("fitted", false))
+    res.flag("alpha_m at range edge",
+             path + ": the minimum of Y*(alpha) is at the edge of the sampled alpha range");
+  for (const auto& p : j.value("curve", nlohmann::json::array()))
+  {
+    const double a = p.value("alpha", 0.0);
+    if (std::abs(a - am) >= 0.05)
+      continue;
+    if (!p.value("converged", true))
+      res.flag("unconverged solve", path + ": alpha " + num(a) + ": the linear solver did not converge");
+    for (const auto& f : p.value("flags", std::vector<std::string>{}))
+      res.flag(f.substr(0, f.find(':')), path + ": alpha " + num(a) + ": " + f);
+  }
+  res.details = {{"ymin", res.ystar},
+                 {"alpha_m", am},
+                 {"definition", "energy"},
+                 {"run_dir", dir}};
+  for (const char* d : {"mid", "meanK", "compliance"})
+    if (j["minima"].contains(d))
+      res.details[std::string("ymin_") + d] = j["minima"][d].value("ymin", 0.0);
+  add_artifacts(res, dir,
+                {{"ystar_json", "ystar.json"},
+                 {"front_K_csv", "front_K.csv"},
+                 {"parameters", "parameters.toml"}});
+  res.artifacts["run_dir"] = dir;
+  return res;
+}
+
 // Our FEM under the straight-through crack assumption (issue 10): Y*(alpha) at the default level,
 // Y*_min (energy-averaged, the definition of STCA calibrations) from the fitted minimum, Eq. 1.
-// Cached by the used parameters, the specimen row and the toolkit version.
-compare::Method fem_stca(const std::string& cache_dir)
+// Cached by the used parameters, the specimen row and the toolkit version; --fem-run NAME=DIR
+// takes a `ccnbd ystar` output instead.
+compare::Method fem_stca(std::map<std::string, std::string> given_runs)
 {
   compare::Method m;
   m.key    = "fem_stca";
   m.label  = "our FEM, STCA Y*_min";
   m.source = "ccnbd ystar at the default level (P2, 1/8 model, Hertz load patch, energy-averaged "
              "Y* along the front, fitted minimum), then Eq. 1";
-  m.run    = [=](const Specimen& s) {
-    fem::ensure_mpi();
-    ParameterSet       fp = fem::ystar_parameters();
-    ParameterSet       mp = meshes::ccnbd_mesh_parameters();
-    std::ostringstream row;
-    row.precision(17);
-    row << s.R << s.B << s.alpha0 << s.alpha1 << s.Pmax;
-    const std::string key  = fnv1a(fp.to_string() + mp.to_string() + row.str() + version_string());
-    const std::string dir  = cache_dir + "/ystar-" + s.name + "-" + key;
-    const std::string done = dir + "/report-ystar.json";
-    nlohmann::json    j;
-    if (std::filesystem::exists(done))
+  m.run    = [=](const Specimen& s, const compare::MethodContext& ctx) {
+    if (const auto it = given_runs.find(s.name); it != given_runs.end())
     {
-      log::info("report: FEM Y* of " + s.name + " reused from " + dir);
-      j = nlohmann::json::parse(read_text_file(done, "cached FEM result"));
+      log::info("report: FEM Y* of " + s.name + " given: " + it->second);
+      auto r   = stca_from_dir(s, it->second);
+      r.cached = true;
+      return r;
     }
+    fem::ensure_mpi();
+    ParameterSet      fp  = fem::ystar_parameters();
+    ParameterSet      mp  = fem::ystar_mesh_parameters();
+    const std::string key = fnv1a(fp.to_string() + mp.to_string() + specimen_row(s) + version_string());
+    const std::string dir = ctx.cache_dir + "/ystar-" + s.name + "-" + key;
+    const bool cached     = fs::exists(dir + "/ystar.json") && fs::exists(dir + "/front_K.csv");
+    if (cached)
+      log::info("report: FEM Y* of " + s.name + " reused from " + dir);
     else
     {
       log::info("report: FEM Y*(alpha) of " + s.name);
       const auto r = fem::compute_ystar(s, fp, mp, dir + "/meshes");
-      write_json_summary(dir + "/ystar.json", fem::to_json(r), "ccnbd report");
       write_file_atomic(dir + "/front_K.csv", fem::front_csv(r));
-      const auto& e = r.minima.at(0);
-      std::vector<std::string> flags;
-      if (!e.interior)
-        flags.push_back("fitted minimum at the edge of the sampled alpha range");
-      for (const auto& p : r.curve)
-        for (const auto& f : p.flags)
-          if (std::abs(p.alpha - e.alpha_m) < 0.05)
-            flags.push_back("alpha " + std::to_string(p.alpha) + ": " + f);
-      j = {{"ymin", e.ymin},
-           {"alpha_m", e.alpha_m},
-           {"definition", e.definition},
-           {"ymin_mid", r.minima.at(1).ymin},
-           {"ymin_meanK", r.minima.at(2).ymin},
-           {"load_patch_half_width_m", r.patch_half_width},
-           {"wall_s", r.wall_s},
-           {"flags", flags}};
-      write_json_summary(done, j, "ccnbd report");
+      write_json_summary(dir + "/ystar.json", fem::to_json(r), "ccnbd report");
     }
-    compare::MethodResult res;
-    res.computed = true;
-    res.ystar    = j["ymin"].get<double>();
-    res.kic      = compare::kic_from_ystar(s.Pmax, s.B, s.D(), res.ystar);
-    res.flags    = j["flags"].get<std::vector<std::string>>();
-    j.erase("provenance");
-    res.details = j;
-    res.details["run_dir"] = dir;
-    return res;
+    if (!fs::exists(dir + "/parameters.toml")) // the key covers them: same key, same text
+      write_file_atomic(dir + "/parameters.toml", fp.to_string() + "\n" + mp.to_string());
+    auto r   = stca_from_dir(s, dir);
+    r.cached = cached;
+    return r;
   };
+  return m;
+}
+
+// NAME=DIR pairs of --dem-run / --fem-run: every NAME a specimen of the file, every DIR a folder.
+std::map<std::string, std::string> runs_by_specimen(const std::vector<std::string>& pairs,
+                                                    const SpecimenSet& set, const std::string& opt,
+                                                    const std::string& needed_file)
+{
+  std::map<std::string, std::string> m;
+  for (const auto& p : pairs)
+  {
+    const auto eq = p.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == p.size())
+      throw InputError(opt + ": '" + p + "': expected SPECIMEN=DIR");
+    const std::string name = p.substr(0, eq), dir = p.substr(eq + 1);
+    const bool        known = std::any_of(set.specimens.begin(), set.specimens.end(),
+                                          [&](const Specimen& s) { return s.name == name; });
+    if (!known)
+      throw InputError(opt + ": specimen '" + name + "' is not in " + set.path);
+    if (!fs::exists(dir + "/" + needed_file))
+      throw InputError(opt + ": " + dir + "/" + needed_file + " does not exist");
+    m[name] = dir;
+  }
   return m;
 }
 
@@ -194,9 +313,12 @@ void add_report(CLI::App& app, Common& common)
   {
     std::string specimens, out = "out/report", reference;
     std::string dem_scene = "data/scenes/ccnbd-c8-coarse.toml";
-    std::vector<std::string> methods = {"isrm", "wang2013", "fem_stca", "fem_curved", "fem_isok",
-                                        "g_method", "cohesive"};
-    int threads = 1;
+    std::vector<std::string> methods = {"isrm",     "wang2013",   "fem_stca", "g_method",
+                                        "fem_curved", "fem_isok", "cohesive"};
+    std::vector<std::string> dem_runs, fem_runs;
+    std::string              fem_convergence, dem_resolution;
+    int                      threads = 1;
+    bool                     no_png  = false;
   };
   auto  opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
@@ -204,7 +326,7 @@ void add_report(CLI::App& app, Common& common)
     "The comparison report: K_IC of every specimen by every method (ISRM and Wang et al. Y* from "
     "the specimen file, our FEM under STCA and with curved fronts, the DEM G-method, the "
     "cohesive model) against the SCB reference; writes report.html, report.md, results.json, "
-    "the CSVs behind every figure and the figures.");
+    "the figures (SVG, PNG with rsvg-convert) and the CSV behind every figure.");
   cmd->add_option("-s,--specimens", opt->specimens, "specimen CSV file (lengths in mm, load in N)")
     ->required()
     ->check(CLI::ExistingFile);
@@ -218,19 +340,35 @@ void add_report(CLI::App& app, Common& common)
     ->capture_default_str()
     ->check(CLI::ExistingFile);
   cmd->add_option("--methods", opt->methods,
-                  "methods to run: the Y* columns of the file (isrm, wang2013, ...), fem_stca, "
-                  "fem_curved, fem_isok, g_method, cohesive")
+                  "methods to run, in this order (a method may use the results of earlier ones): "
+                  "the Y* columns of the file (isrm, wang2013, ...), fem_stca, g_method, "
+                  "fem_curved, fem_isok, cohesive")
     ->delimiter(',')
     ->capture_default_str();
+  cmd->add_option("--dem-run", opt->dem_runs,
+                  "SPECIMEN=DIR: use this `ccnbd dem run` output instead of running the scene")
+    ->delimiter(',');
+  cmd->add_option("--fem-run", opt->fem_runs,
+                  "SPECIMEN=DIR: use this `ccnbd ystar` output (ystar.json, front_K.csv) instead "
+                  "of computing Y*")
+    ->delimiter(',');
+  cmd->add_option("--fem-convergence", opt->fem_convergence,
+                  "convergence.csv of `ccnbd ystar --convergence` (speed-accuracy chart)")
+    ->check(CLI::ExistingFile);
+  cmd->add_option("--dem-resolution", opt->dem_resolution,
+                  "DEM resolution study CSV: wall_s and relative_error or kic_Pa_sqrt_m")
+    ->check(CLI::ExistingFile);
+  cmd->add_flag("--no-png", opt->no_png, "no PNG copies of the figures (default: with rsvg-convert)");
   cmd->add_option("--threads", opt->threads, "threads of the DEM runs")->check(CLI::Range(1, 256));
   cmd->callback([opt, &common] {
+    // Everything that can be wrong with the input is checked before anything is written.
     const auto set = read_specimens(opt->specimens);
     const auto ref_path =
       opt->reference.empty()
-        ? (std::filesystem::path(opt->specimens).parent_path() / "reference-kic.csv").string()
+        ? (fs::path(opt->specimens).parent_path() / "reference-kic.csv").string()
         : opt->reference;
-    const auto  refs = read_reference_values(ref_path);
-    const auto  it   = refs.find("kic_scb_dazhou_mean");
+    const auto refs = read_reference_values(ref_path);
+    const auto it   = refs.find("kic_scb_dazhou_mean");
     if (it == refs.end())
       throw InputError(ref_path + ": no quantity 'kic_scb_dazhou_mean' (the SCB reference K_IC)");
     // E and nu of the DEM material: our UCS scene is not calibrated yet, so the paper's UCS
@@ -238,32 +376,48 @@ void add_report(CLI::App& app, Common& common)
     const auto E_ref = refs.find("dem_E_ucs"), nu_ref = refs.find("dem_nu_ucs");
     if (E_ref == refs.end() || nu_ref == refs.end())
       throw InputError(ref_path + ": no quantities 'dem_E_ucs' and 'dem_nu_ucs'");
+    const auto dem_runs = runs_by_specimen(opt->dem_runs, set, "--dem-run", "summary.json");
+    const auto fem_runs = runs_by_specimen(opt->fem_runs, set, "--fem-run", "ystar.json");
+
     std::vector<compare::Method> all = compare::file_ystar_methods(set);
-    all.push_back(fem_stca(opt->out + "/cache"));
-    all.push_back(pending("fem_curved", "our FEM, DEM critical front",
-                          "not available in this build yet (issue 7: curved-front Y*)"));
-    all.push_back(pending("fem_isok", "our FEM, iso-K front",
-                          "not available in this build yet (issue 7: iso-K front)"));
-    all.push_back(dem_gmethod(opt->dem_scene, opt->specimens, opt->out + "/cache",
-                              E_ref->second.value, nu_ref->second.value,
-                              "the paper's UCS values, " + E_ref->second.source, opt->threads));
-    all.push_back(pending("cohesive", "cohesive-crack model",
-                          "not available in this build yet (issue 8: ccnbd cohesive)"));
+    all.push_back(fem_stca(fem_runs));
+    all.push_back(dem_gmethod(opt->dem_scene, opt->specimens, E_ref->second.value,
+                              nu_ref->second.value,
+                              "the paper's UCS values, " + E_ref->second.source, dem_runs));
+    // Plug points (docs/report.md): replace a pending method by its run function.
+    all.push_back(compare::pending_method(
+      "fem_curved", "our FEM, DEM critical front",
+      "not available in this build yet (issue 7: Y* of the DEM critical front)"));
+    all.push_back(compare::pending_method("fem_isok", "our FEM, iso-K front",
+                                          "not available in this build yet (issue 7: iso-K front)"));
+    all.push_back(compare::pending_method("cohesive", "cohesive-crack model",
+                                          "not available in this build yet (issue 8: ccnbd cohesive)"));
     std::vector<compare::Method> methods;
     for (const auto& key : opt->methods)
     {
-      const auto it = std::find_if(all.begin(), all.end(), [&](auto& m) { return m.key == key; });
-      if (it == all.end())
+      const auto m = std::find_if(all.begin(), all.end(), [&](auto& x) { return x.key == key; });
+      if (m == all.end())
       {
         std::string valid;
-        for (const auto& m : all)
-          valid += (valid.empty() ? "" : ", ") + m.key;
+        for (const auto& x : all)
+          valid += (valid.empty() ? "" : ", ") + x.key;
         throw InputError("--methods: unknown method '" + key + "' (valid: " + valid + ")");
       }
-      methods.push_back(*it);
+      methods.push_back(*m);
     }
-    auto report = compare::build_report(set, methods, it->second.value, it->second.source);
-    compare::write_report(report, opt->out, common.command_line);
+    compare::MethodContext ctx;
+    ctx.out_dir   = opt->out;
+    ctx.cache_dir = opt->out + "/cache";
+    ctx.threads   = opt->threads;
+    auto report   = compare::build_report(set, methods, it->second.value, it->second.source, ctx);
+    report.machine = compare::this_machine(fem::backend_versions());
+    report.inputs  = {{"specimen file", fs::absolute(opt->specimens).string()},
+                      {"reference values", fs::absolute(ref_path).string()}};
+    if (std::find(opt->methods.begin(), opt->methods.end(), "g_method") != opt->methods.end())
+      report.inputs.push_back({"DEM scene", fs::absolute(opt->dem_scene).string()});
+    log::info("report: figures");
+    report.figures = compare::report_figures(report, {opt->fem_convergence, opt->dem_resolution});
+    compare::write_report(report, opt->out, common.command_line, !opt->no_png);
     log::info("wrote " + opt->out + "/report.html, report.md, results.json");
   });
 }

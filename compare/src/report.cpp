@@ -1,13 +1,21 @@
 #include "ccnbd/compare/report.hpp"
 
+#include "ccnbd/compare/figures.hpp"
 #include "ccnbd/compare/kic.hpp"
+#include "ccnbd/core/log.hpp"
+#include "ccnbd/core/numbers.hpp"
 #include "ccnbd/core/output.hpp"
 #include "ccnbd/core/svg_plot.hpp"
 
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
+#include <thread>
 
 namespace ccnbd::compare
 {
@@ -24,11 +32,71 @@ std::string html_escape(const std::string& s)
 {
   std::string o;
   for (char c : s)
-    o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+    o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : c == '"' ? "&quot;"
+                                                                              : std::string(1, c);
+  return o;
+}
+
+// Markdown table cells: a '|' in the text would split the cell.
+namespace fs = std::filesystem;
+
+// A cell that reads as a number ("0.624", "1.117 / 0.735", "-3.5"): right-aligned in HTML.
+bool numeric(const std::string& c)
+{
+  return !c.empty() && (std::isdigit(static_cast<unsigned char>(c[0])) ||
+                        (c.size() > 1 && c[0] == '-' && std::isdigit(static_cast<unsigned char>(c[1]))));
+}
+
+std::string md_cell(const std::string& s)
+{
+  std::string o;
+  for (char c : s)
+    o += c == '|' ? std::string("\\|") : c == '\n' ? std::string(" ") : std::string(1, c);
   return o;
 }
 } // namespace
 
+const MethodResult* MethodContext::earlier(const std::string& key) const
+{
+  if (!results_so_far)
+    return nullptr;
+  const auto it = results_so_far->find(key);
+  return it == results_so_far->end() ? nullptr : &it->second;
+}
+
+Method pending_method(const std::string& key, const std::string& label, const std::string& why,
+                      const std::string& paper_key)
+{
+  Method m;
+  m.key       = key;
+  m.label     = label;
+  m.source    = why;
+  m.paper_key = paper_key;
+  m.run       = [why](const Specimen&, const MethodContext&) {
+    return MethodResult::not_computed(why);
+  };
+  return m;
+}
+
+Machine this_machine(const std::string& backend_versions)
+{
+  Machine m;
+  m.host     = provenance().host;
+  m.cores    = std::thread::hardware_concurrency();
+  m.versions = backend_versions;
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("model name", 0) == 0)
+    {
+      m.cpu_model = trim(line.substr(line.find(':') + 1));
+      break;
+    }
+  if (m.cpu_model.empty())
+    m.cpu_model = "unknown (no model name in /proc/cpuinfo)";
+  return m;
+}
+
+// Eq. 1 of the paper: K_IC = P_max / (B sqrt(D)) Y*_min, with Y*_min from the specimen file.
 std::vector<Method> file_ystar_methods(const SpecimenSet& set)
 {
   std::vector<Method> m;
@@ -40,7 +108,7 @@ std::vector<Method> file_ystar_methods(const SpecimenSet& set)
                   name == "wang2013" ? "Wang et al. (2013) Y*" : "Y* '" + name + "' (file)";
     k.source    = "Eq. 1 with Y*_min from column Ymin_" + name + " of " + set.path;
     k.paper_key = name;
-    k.run       = [name](const Specimen& s) {
+    k.run       = [name](const Specimen& s, const MethodContext&) {
       MethodResult r;
       r.computed = true;
       r.ystar    = s.ymin.at(name);
@@ -53,52 +121,68 @@ std::vector<Method> file_ystar_methods(const SpecimenSet& set)
 }
 
 Report build_report(const SpecimenSet& set, std::vector<Method> methods, double reference_kic,
-                    const std::string& reference_source)
+                    const std::string& reference_source, const MethodContext& context)
 {
   const auto t0 = std::chrono::steady_clock::now();
   Report     r;
   r.set              = set;
   r.methods          = std::move(methods);
+  for (auto& m : r.methods)
+    if (m.label.empty())
+      m.label = m.key;
   r.reference_kic    = reference_kic;
   r.reference_source = reference_source;
+  const std::size_t n = set.specimens.size() * r.methods.size();
+  std::size_t       k = 0;
   for (const auto& s : set.specimens)
+  {
+    auto& row = r.results[s.name];
     for (const auto& m : r.methods)
     {
-      const auto   ts = std::chrono::steady_clock::now();
+      ++k;
+      const auto    ts  = std::chrono::steady_clock::now();
+      MethodContext ctx = context;
+      ctx.results_so_far = &row;
       MethodResult res;
       try
       {
-        res = m.run(s);
+        res = m.run(s, ctx);
       }
       catch (const std::exception& e)
       {
-        res          = MethodResult{};
-        res.computed = false;
-        res.reason   = std::string("failed: ") + e.what();
+        res = MethodResult::not_computed(std::string("failed: ") + e.what());
       }
       res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
-      r.results[s.name][m.key] = res;
+      if (!res.cached && res.compute_wall_s == 0)
+        res.compute_wall_s = res.wall_s;
+      log::info("report: stage " + std::to_string(k) + "/" + std::to_string(n) + ": " + m.key +
+                " on " + s.name + ": " +
+                (res.computed ? "K_IC " + fmt(res.kic / 1e6, 3) + " MPa m^0.5"
+                              : "not computed (" + res.reason + ")") +
+                (res.cached ? ", cached" : "") + ", " + fmt(res.wall_s, 2) + " s");
+      row[m.key] = res;
     }
+  }
   for (const auto& m : r.methods)
   {
     MethodSummary2 ms;
     ms.key = m.key;
-    std::vector<double> k, paper;
+    std::vector<double> kv, paper;
     for (const auto& s : set.specimens)
     {
       const auto& res = r.results[s.name][m.key];
       if (res.computed)
-        k.push_back(res.kic);
+        kv.push_back(res.kic);
       if (!m.paper_key.empty())
         if (auto it = s.kic_published.find(m.paper_key); it != s.kic_published.end())
           paper.push_back(it->second);
     }
-    ms.n = static_cast<int>(k.size());
-    for (double v : k)
-      ms.mean += v / k.size();
-    for (double v : k)
+    ms.n = static_cast<int>(kv.size());
+    for (double v : kv)
+      ms.mean += v / kv.size();
+    for (double v : kv)
       ms.sd += (v - ms.mean) * (v - ms.mean);
-    ms.sd = k.size() > 1 ? std::sqrt(ms.sd / (k.size() - 1)) : 0.0;
+    ms.sd = kv.size() > 1 ? std::sqrt(ms.sd / (kv.size() - 1)) : 0.0;
     if (ms.n && reference_kic > 0)
       ms.vs_reference_percent = 100.0 * (ms.mean / reference_kic - 1.0);
     if (!paper.empty())
@@ -113,30 +197,44 @@ Report build_report(const SpecimenSet& set, std::vector<Method> methods, double 
   return r;
 }
 
+std::vector<StabilityRow> stability_rows(const Report& r)
+{
+  std::vector<StabilityRow> rows;
+  for (const auto& s : r.set.specimens)
+    for (const auto& m : r.methods)
+    {
+      const auto& res = r.results.at(s.name).at(m.key);
+      if (!res.computed)
+        rows.push_back({m.label, s.name, "not computed", res.reason});
+      for (const auto& f : res.flags)
+        rows.push_back({m.label, s.name, f.flag, f.reason});
+    }
+  return rows;
+}
+
 nlohmann::json to_json(const Report& r)
 {
   nlohmann::json j;
-  j["specimen_file"]          = r.set.path;
+  j["specimen_file"]           = r.set.path;
   j["reference_kic_Pa_sqrt_m"] = r.reference_kic;
-  j["reference_source"]       = r.reference_source;
-  auto& methods               = j["methods"];
-  methods                     = nlohmann::json::array();
+  j["reference_source"]        = r.reference_source;
+  auto& methods                = j["methods"];
+  methods                      = nlohmann::json::array();
   for (const auto& m : r.methods)
     methods.push_back({{"key", m.key}, {"label", m.label}, {"source", m.source}});
   auto& rows = j["specimens"];
   rows       = nlohmann::json::array();
   for (const auto& s : r.set.specimens)
   {
-    nlohmann::json row = {{"specimen", s.name},
-                          {"R_m", s.R},
-                          {"B_m", s.B},
-                          {"alpha0", s.alpha0},
-                          {"alpha1", s.alpha1},
-                          {"Pmax_N", s.Pmax}};
+    nlohmann::json row = {{"specimen", s.name}, {"R_m", s.R},           {"B_m", s.B},
+                          {"alpha0", s.alpha0}, {"alpha1", s.alpha1}, {"Pmax_N", s.Pmax}};
     for (const auto& m : r.methods)
     {
       const auto&    res = r.results.at(s.name).at(m.key);
-      nlohmann::json c   = {{"computed", res.computed}, {"wall_s", res.wall_s}};
+      nlohmann::json c   = {{"computed", res.computed},
+                            {"wall_s", res.wall_s},
+                            {"compute_wall_s", res.compute_wall_s},
+                            {"cached", res.cached}};
       if (res.computed)
       {
         c["kic_Pa_sqrt_m"] = res.kic;
@@ -145,7 +243,13 @@ nlohmann::json to_json(const Report& r)
       }
       else
         c["reason"] = res.reason;
-      c["flags"] = res.flags;
+      if (res.seed >= 0)
+        c["seed"] = res.seed;
+      c["flags"] = nlohmann::json::array();
+      for (const auto& f : res.flags)
+        c["flags"].push_back({{"flag", f.flag}, {"reason", f.reason}});
+      if (!res.artifacts.empty())
+        c["files"] = res.artifacts;
       if (!res.details.is_null())
         c["details"] = res.details;
       row["methods"][m.key] = c;
@@ -159,9 +263,9 @@ nlohmann::json to_json(const Report& r)
     nlohmann::json e = {{"method", m.key}, {"n", m.n}};
     if (m.n)
     {
-      e["kic_mean_Pa_sqrt_m"]       = m.mean;
-      e["kic_sd_Pa_sqrt_m"]         = m.sd;
-      e["vs_reference_percent"]     = m.vs_reference_percent;
+      e["kic_mean_Pa_sqrt_m"]   = m.mean;
+      e["kic_sd_Pa_sqrt_m"]     = m.sd;
+      e["vs_reference_percent"] = m.vs_reference_percent;
     }
     if (m.has_paper)
     {
@@ -170,13 +274,36 @@ nlohmann::json to_json(const Report& r)
     }
     sum.push_back(e);
   }
+  auto& st = j["stability"];
+  st       = nlohmann::json::array();
+  for (const auto& s : stability_rows(r))
+    st.push_back({{"method", s.method}, {"specimen", s.specimen}, {"flag", s.flag},
+                  {"reason", s.reason}});
+  auto& figs = j["figures"];
+  figs       = nlohmann::json::array();
+  for (const auto& f : r.figures)
+  {
+    nlohmann::json e = {{"id", f.id}, {"title", f.title}, {"computed", f.computed()}};
+    if (f.computed())
+      e["svg"] = f.id + ".svg", e["csv"] = f.id + ".csv";
+    else
+      e["reason"] = f.reason;
+    figs.push_back(e);
+  }
+  j["machine"] = {{"host", r.machine.host},
+                  {"cpu_model", r.machine.cpu_model},
+                  {"cores", r.machine.cores},
+                  {"versions", r.machine.versions}};
+  j["inputs"] = nlohmann::json::array();
+  for (const auto& [role, path] : r.inputs)
+    j["inputs"].push_back({{"role", role}, {"path", path}});
   j["wall_s"] = r.wall_s;
   return j;
 }
 
 namespace
 {
-// The cells of the main table, shared by Markdown and HTML.
+// The cells of the tables, shared by Markdown and HTML.
 struct Table
 {
   std::vector<std::string>              header;
@@ -198,7 +325,7 @@ Table specimen_table(const Report& r)
       const auto& res = r.results.at(s.name).at(m.key);
       std::string cell =
         res.computed ? (res.ystar > 0 ? fmt(res.ystar, 3) + " / " : "") + fmt(res.kic / 1e6, 3)
-                     : "not computed";
+                     : "not computed: " + res.reason;
       if (!res.flags.empty())
         cell += " (flagged)";
       row.push_back(cell);
@@ -211,16 +338,17 @@ Table specimen_table(const Report& r)
 Table summary_table(const Report& r)
 {
   Table t;
-  t.header = {"method", "n", "mean K_IC [MPa m^0.5]", "SD", "vs SCB [%]", "paper mean",
-              "paper vs SCB [%]"};
+  t.header = {"method", "n", "mean K_IC [MPa m^0.5]", "SD [MPa m^0.5]", "vs SCB [%]",
+              "paper mean [MPa m^0.5]", "paper vs SCB [%]"};
   for (std::size_t i = 0; i < r.methods.size(); ++i)
   {
-    const auto& m = r.summary[i];
+    const auto& m  = r.summary[i];
+    const auto  nc = "not computed: no specimen computed";
     t.rows.push_back(
-      {r.methods[i].label, std::to_string(m.n), m.n ? fmt(m.mean / 1e6, 3) : "not computed",
-       m.n ? fmt(m.sd / 1e6, 3) : "-", m.n ? fmt(m.vs_reference_percent, 1) : "-",
-       m.has_paper ? fmt(m.paper_mean / 1e6, 3) : "-",
-       m.has_paper ? fmt(100.0 * (m.paper_mean / r.reference_kic - 1.0), 1) : "-"});
+      {r.methods[i].label, std::to_string(m.n), m.n ? fmt(m.mean / 1e6, 3) : nc,
+       m.n > 1 ? fmt(m.sd / 1e6, 3) : m.n ? "not computed: n = 1" : nc, m.n ? fmt(m.vs_reference_percent, 1) : nc,
+       m.has_paper ? fmt(m.paper_mean / 1e6, 3) : "not published",
+       m.has_paper ? fmt(100.0 * (m.paper_mean / r.reference_kic - 1.0), 1) : "not published"});
   }
   return t;
 }
@@ -228,15 +356,39 @@ Table summary_table(const Report& r)
 Table stability_table(const Report& r)
 {
   Table t;
-  t.header = {"specimen", "method", "status"};
+  t.header = {"method", "specimen", "flag", "reason"};
+  for (const auto& s : stability_rows(r))
+    t.rows.push_back({s.method, s.specimen, s.flag, s.reason});
+  return t;
+}
+
+std::string link(const Report& r, const std::string& path)
+{
+  if (r.dir.empty())
+    return path;
+  std::error_code ec;
+  const auto      rel = std::filesystem::relative(path, r.dir, ec);
+  return ec || rel.empty() || rel.string().rfind("..", 0) == 0 ? fs::absolute(path).string()
+                                                                : rel.string();
+}
+
+// Provenance per stage: wall time now and when computed, cache, seed, the parameters used.
+Table stages_table(const Report& r)
+{
+  Table t;
+  t.header = {"specimen", "method", "status", "wall time this run [s]", "wall time computed [s]",
+              "seed", "parameters"};
   for (const auto& s : r.set.specimens)
     for (const auto& m : r.methods)
     {
       const auto& res = r.results.at(s.name).at(m.key);
-      if (!res.computed)
-        t.rows.push_back({s.name, m.label, "not computed: " + res.reason});
-      for (const auto& f : res.flags)
-        t.rows.push_back({s.name, m.label, "flag: " + f});
+      const auto  it  = res.artifacts.find("parameters");
+      t.rows.push_back(
+        {s.name, m.key,
+         !res.computed ? "not computed" : res.cached ? "computed (cached)" : "computed",
+         fmt(res.wall_s, 2), fmt(res.compute_wall_s, 2),
+         res.seed >= 0 ? std::to_string(res.seed) : "none (deterministic)",
+         it == res.artifacts.end() ? "none recorded" : link(r, it->second)});
     }
   return t;
 }
@@ -244,8 +396,8 @@ Table stability_table(const Report& r)
 std::string markdown(const Table& t)
 {
   std::ostringstream os;
-  for (std::size_t i = 0; i < t.header.size(); ++i)
-    os << "| " << t.header[i] << " ";
+  for (const auto& h : t.header)
+    os << "| " << md_cell(h) << " ";
   os << "|\n";
   for (std::size_t i = 0; i < t.header.size(); ++i)
     os << "|---";
@@ -253,13 +405,13 @@ std::string markdown(const Table& t)
   for (const auto& row : t.rows)
   {
     for (const auto& c : row)
-      os << "| " << c << " ";
+      os << "| " << md_cell(c) << " ";
     os << "|\n";
   }
   return os.str();
 }
 
-std::string html(const Table& t)
+std::string html(const Table& t, int link_column = -1)
 {
   std::ostringstream os;
   os << "<table>\n<tr>";
@@ -269,9 +421,17 @@ std::string html(const Table& t)
   for (const auto& row : t.rows)
   {
     os << "<tr>";
-    for (const auto& c : row)
-      os << "<td" << (c.rfind("not computed", 0) == 0 ? " class=\"nc\"" : "") << ">"
-         << html_escape(c) << "</td>";
+    for (std::size_t i = 0; i < row.size(); ++i)
+    {
+      const auto& c  = row[i];
+      const bool  nc = c.rfind("not computed", 0) == 0;
+      os << "<td" << (nc ? " class=\"nc\"" : numeric(c) ? "" : " class=\"t\"") << ">";
+      if (static_cast<int>(i) == link_column && c.rfind("none", 0) != 0)
+        os << "<a href=\"" << html_escape(c) << "\">" << html_escape(c) << "</a>";
+      else
+        os << html_escape(c);
+      os << "</td>";
+    }
     os << "</tr>\n";
   }
   os << "</table>\n";
@@ -282,8 +442,27 @@ std::string methods_text(const Report& r, bool as_html)
 {
   std::ostringstream os;
   for (const auto& m : r.methods)
-    os << (as_html ? "<li><b>" + html_escape(m.label) + "</b>: " + html_escape(m.source) + "</li>\n"
-                   : "* **" + m.label + "**: " + m.source + "\n");
+    os << (as_html ? "<li><b>" + html_escape(m.label) + "</b> (<code>" + m.key +
+                       "</code>): " + html_escape(m.source) + "</li>\n"
+                   : "* **" + m.label + "** (`" + m.key + "`): " + m.source + "\n");
+  return os.str();
+}
+
+std::string provenance_lines(const Report& r, bool as_html)
+{
+  const auto               p = provenance();
+  std::vector<std::string> l = {
+    "toolkit " + p.toolkit_version + ", " + p.build_type + " build",
+    "written " + p.time_utc + " on " + r.machine.host + " (" + r.machine.cpu_model + ", " +
+      std::to_string(r.machine.cores) + " cores)",
+    "wall time of the methods in this run " + fmt(r.wall_s, 2) + " s (per stage below)"};
+  if (!r.machine.versions.empty())
+    l.push_back("libraries: " + r.machine.versions);
+  for (const auto& [role, path] : r.inputs)
+    l.push_back(role + ": " + path);
+  std::ostringstream os;
+  for (const auto& x : l)
+    os << (as_html ? "<li>" + html_escape(x) + "</li>\n" : "* " + x + "\n");
   return os.str();
 }
 } // namespace
@@ -291,7 +470,6 @@ std::string methods_text(const Report& r, bool as_html)
 std::string to_markdown(const Report& r)
 {
   std::ostringstream os;
-  const auto         p = provenance();
   os << "# CCNBD fracture toughness: comparison report\n\n"
      << "Specimens: `" << r.set.path << "`. Reference K_IC by SCB: " << fmt(r.reference_kic / 1e6, 2)
      << " MPa m^0.5 (" << r.reference_source << ").\n\n## K_IC by specimen and method\n\n"
@@ -299,29 +477,35 @@ std::string to_markdown(const Report& r)
      << markdown(summary_table(r))
      << "\n'paper' columns: the values published by Xu et al. for the same specimens.\n\n"
      << "## Methods\n\n" << methods_text(r, false) << "\n## Figures\n\n";
-  for (const auto& [file, caption] : r.figures)
-    os << "![" << caption << "](" << file << ")\n\n" << caption << "\n\n";
+  for (const auto& f : r.figures)
+  {
+    os << "### " << f.title << "\n\n";
+    if (f.computed())
+      os << "![" << f.title << "](" << f.id << ".svg)\n\n" << f.caption << " Data: `" << f.id
+         << ".csv`.\n\n";
+    else
+      os << "not computed: " << f.reason << "\n\n";
+  }
   const auto st = stability_table(r);
   os << "## Stability: where a method failed or was flagged\n\n"
      << (st.rows.empty() ? std::string("Nothing failed or was flagged.\n") : markdown(st))
-     << "\n## Provenance\n\n* toolkit " << p.toolkit_version << ", " << p.build_type << " build\n"
-     << "* written " << p.time_utc << " on " << p.host << "\n* report wall time "
-     << fmt(r.wall_s, 2) << " s\n";
+     << "\n## Provenance\n\n" << provenance_lines(r, false) << "\n" << markdown(stages_table(r));
   return os.str();
 }
 
-std::string to_html(const Report& r, const std::map<std::string, std::string>& svgs)
+std::string to_html(const Report& r)
 {
   std::ostringstream os;
-  const auto         p = provenance();
   os << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
         "<title>CCNBD fracture toughness report</title>\n<style>\n"
         "body{font-family:sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}\n"
         "table{border-collapse:collapse;margin:1em 0;font-size:14px}\n"
-        "th,td{border:1px solid #bbb;padding:4px 8px;text-align:right}\n"
+        "th,td{border:1px solid #bbb;padding:4px 8px;text-align:right;vertical-align:top}\n"
         "th{background:#eef}td:first-child,th:first-child{text-align:left}\n"
-        "td.nc{color:#a00;font-style:italic}figure{margin:1em 0}"
-        "figcaption{font-size:14px;color:#444}\n</style>\n</head>\n<body>\n"
+        "td.t{text-align:left}td.nc{text-align:left}\n"
+        "td.nc,p.nc{color:#a00;font-style:italic}figure{margin:1em 0}\n"
+        "figure svg{max-width:100%;height:auto}\n"
+        "figcaption{font-size:14px;color:#444;max-width:900px}\n</style>\n</head>\n<body>\n"
      << "<h1>CCNBD fracture toughness: comparison report</h1>\n<p>Specimens: <code>"
      << html_escape(r.set.path) << "</code>. Reference K<sub>IC</sub> by SCB: "
      << fmt(r.reference_kic / 1e6, 2) << " MPa m<sup>0.5</sup> (" << html_escape(r.reference_source)
@@ -330,27 +514,33 @@ std::string to_html(const Report& r, const std::map<std::string, std::string>& s
      << html(summary_table(r))
      << "<p>'paper' columns: the values published by Xu et al. for the same specimens.</p>\n"
      << "<h2>Methods</h2>\n<ul>\n" << methods_text(r, true) << "</ul>\n<h2>Figures</h2>\n";
-  for (const auto& [file, caption] : r.figures)
+  for (std::size_t i = 0; i < r.figures.size(); ++i)
   {
-    os << "<figure>\n";
-    if (auto it = svgs.find(file); it != svgs.end())
-      os << it->second;
-    else
-      os << "<img src=\"" << html_escape(file) << "\" alt=\"" << html_escape(caption) << "\">";
-    os << "<figcaption>" << html_escape(caption) << "</figcaption>\n</figure>\n";
+    const auto& f = r.figures[i];
+    os << "<h3>" << html_escape(f.title) << "</h3>\n";
+    if (!f.computed())
+    {
+      os << "<p class=\"nc\">not computed: " << html_escape(f.reason) << "</p>\n";
+      continue;
+    }
+    os << "<figure>\n" << uniquify_svg_ids(f.svg, "f" + std::to_string(i)) << "<figcaption>"
+       << html_escape(f.caption) << " Data: <a href=\"" << html_escape(f.id) << ".csv\">"
+       << html_escape(f.id) << ".csv</a>.</figcaption>\n</figure>\n";
   }
   const auto st = stability_table(r);
   os << "<h2>Stability: where a method failed or was flagged</h2>\n"
      << (st.rows.empty() ? std::string("<p>Nothing failed or was flagged.</p>\n") : html(st))
-     << "<h2>Provenance</h2>\n<ul><li>toolkit " << html_escape(p.toolkit_version) << ", "
-     << p.build_type << " build</li><li>written " << p.time_utc << " on " << html_escape(p.host)
-     << "</li><li>report wall time " << fmt(r.wall_s, 2) << " s</li></ul>\n</body>\n</html>\n";
+     << "<h2>Provenance</h2>\n<ul>\n" << provenance_lines(r, true) << "</ul>\n"
+     << html(stages_table(r), 6) << "</body>\n</html>\n";
   return os.str();
 }
 
-void write_report(Report& r, const std::string& dir, const std::string& command_line)
+namespace
 {
-  // Fig. 8: K_IC by specimen and method, with the mean +- SD of each method and the SCB line.
+// Fig. 8 of the paper: K_IC by specimen and method, with the mean +- SD of each method, the
+// paper's values and the SCB line.
+Figure fig8(const Report& r)
+{
   svg::BarChart c;
   c.title  = "Mode-I fracture toughness of the CCNBD specimens (Fig. 8)";
   c.ylabel = "K_IC [MPa m^0.5]";
@@ -358,25 +548,27 @@ void write_report(Report& r, const std::string& dir, const std::string& command_
     c.categories.push_back(s.name);
   c.categories.push_back("mean +- SD");
   std::ostringstream csv;
-  csv << "specimen,method,ystar,kic_Pa_sqrt_m,computed\n";
+  csv << "specimen,method,ystar,kic_Pa_sqrt_m,computed,paper_kic_Pa_sqrt_m\n";
   for (std::size_t i = 0; i < r.methods.size(); ++i)
   {
     const auto&   m = r.methods[i];
     svg::BarGroup g, paper;
-    g.label     = m.label;
-    g.color     = svg::palette_color(i);
-    paper.label = "paper: " + m.label;
-    paper.color = "#bbbbbb";
+    g.label        = m.label;
+    g.color        = svg::palette_color(i);
+    paper.label    = "paper: " + m.label;
+    paper.color    = "#bbbbbb";
     bool any_paper = false;
     for (const auto& s : r.set.specimens)
     {
-      const auto& res = r.results[s.name][m.key];
+      const auto& res = r.results.at(s.name).at(m.key);
       g.values.push_back(res.computed ? res.kic / 1e6 : std::nan(""));
       g.errors.push_back(0);
+      const auto it =
+        m.paper_key.empty() ? s.kic_published.end() : s.kic_published.find(m.paper_key);
       csv << s.name << "," << m.key << "," << res.ystar << "," << (res.computed ? res.kic : 0.0)
-          << "," << (res.computed ? 1 : 0) << "\n";
-      const auto it = m.paper_key.empty() ? s.kic_published.end() : s.kic_published.find(m.paper_key);
-      any_paper     = any_paper || it != s.kic_published.end();
+          << "," << (res.computed ? 1 : 0) << ","
+          << (it != s.kic_published.end() ? std::to_string(it->second) : "") << "\n";
+      any_paper = any_paper || it != s.kic_published.end();
       paper.values.push_back(it != s.kic_published.end() ? it->second / 1e6 : std::nan(""));
       paper.errors.push_back(0);
     }
@@ -390,16 +582,47 @@ void write_report(Report& r, const std::string& dir, const std::string& command_
       c.groups.push_back(paper);
   }
   c.reference_lines.push_back({r.reference_kic / 1e6, "SCB " + fmt(r.reference_kic / 1e6, 2)});
-  const std::string fig8 = svg::to_svg(c);
-  r.figures.insert(r.figures.begin(),
-                   {"kic_by_method.svg", "K_IC of each specimen by each method that ran, with the "
-                                         "mean and standard deviation per method, the values "
-                                         "published by Xu et al. (grey) and the SCB reference "
-                                         "(dashed). Data: kic_by_method.csv."});
-  write_file_atomic(dir + "/kic_by_method.svg", fig8);
-  write_file_atomic(dir + "/kic_by_method.csv", csv.str());
+  Figure f;
+  f.id      = "kic_by_method";
+  f.title   = "Fig. 8: K_IC by specimen and method";
+  f.svg     = svg::to_svg(c);
+  f.csv     = csv.str();
+  f.caption = "K_IC of each specimen by each method that ran, with the mean and standard "
+              "deviation (error bar) per method, the values published by Xu et al. (grey) and "
+              "the SCB reference (dashed).";
+  return f;
+}
+} // namespace
+
+void write_report(Report& r, const std::string& dir, const std::string& command_line, bool png)
+{
+  r.dir = dir;
+  if (r.figures.empty() || r.figures.front().id != "kic_by_method")
+    r.figures.insert(r.figures.begin(), fig8(r));
+  for (const auto& f : r.figures)
+    if (f.computed())
+    {
+      write_file_atomic(dir + "/" + f.id + ".svg", f.svg);
+      write_file_atomic(dir + "/" + f.id + ".csv", f.csv);
+    }
+  if (png)
+  {
+    if (std::system("command -v rsvg-convert > /dev/null 2>&1") != 0)
+      log::info("report: rsvg-convert not found, no PNG copies of the figures");
+    else
+      for (const auto& f : r.figures)
+        if (f.computed())
+        {
+          const std::string base = dir + "/" + f.id;
+          const std::string cmd  = "rsvg-convert -o '" + base + ".png.tmp' '" + base +
+                                  ".svg' 2>/dev/null && mv '" + base + ".png.tmp' '" + base +
+                                  ".png'";
+          if (std::system(cmd.c_str()) != 0)
+            log::warning("report: rsvg-convert failed on " + base + ".svg");
+        }
+  }
   write_json_summary(dir + "/results.json", to_json(r), command_line);
   write_file_atomic(dir + "/report.md", to_markdown(r));
-  write_file_atomic(dir + "/report.html", to_html(r, {{"kic_by_method.svg", fig8}}));
+  write_file_atomic(dir + "/report.html", to_html(r));
 }
 } // namespace ccnbd::compare

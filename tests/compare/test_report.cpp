@@ -1,25 +1,43 @@
-// The comparison report built end to end from the Dazhou specimens with the methods that exist.
+// The comparison report built end to end: from the Dazhou specimens with the file's Y* methods,
+// and from the prepared DEM and FEM outputs of tests/compare/data/report-fixture (README there).
+#include "ccnbd/compare/figures.hpp"
+#include "ccnbd/compare/gmethod_run.hpp"
+#include "ccnbd/compare/kic.hpp"
 #include "ccnbd/compare/report.hpp"
+#include "ccnbd/core/error.hpp"
+#include "ccnbd/core/output.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <unistd.h>
 
 using namespace ccnbd;
 using namespace ccnbd::compare;
+namespace fs = std::filesystem;
 
 namespace
 {
-std::string slurp(const std::filesystem::path& p)
+const std::string fixture = CCNBD_SOURCE_DIR "/tests/compare/data/report-fixture";
+
+std::string slurp(const fs::path& p)
 {
   std::ifstream      in(p);
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+fs::path scratch(const std::string& name)
+{
+  const auto dir = fs::temp_directory_path() / ("ccnbd-report-" + name + "-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
 }
 
 Report dazhou(std::vector<Method> extra = {})
@@ -54,6 +72,72 @@ bool balanced(const std::string& html)
   }
   return stack.empty();
 }
+
+// The cells of every <td> in the page.
+std::vector<std::string> cells(const std::string& html)
+{
+  static const std::regex  td("<td[^>]*>([\\s\\S]*?)</td>");
+  std::vector<std::string> c;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), td); it != std::sregex_iterator();
+       ++it)
+    c.push_back((*it)[1]);
+  return c;
+}
+
+// The STCA stage from the fixture's `ccnbd ystar` output (what cmd_report's fem_stca reads).
+Method fixture_stca()
+{
+  Method m;
+  m.key   = "fem_stca";
+  m.label = "our FEM, STCA Y*_min (fixture)";
+  m.run   = [](const Specimen& s, const MethodContext&) {
+    const auto   j = nlohmann::json::parse(slurp(fixture + "/ystar-C-8/ystar.json"));
+    MethodResult r;
+    r.computed = true;
+    r.ystar    = j["minima"]["energy"]["ymin"].get<double>();
+    r.kic      = kic_from_ystar(s.Pmax, s.B, s.D(), r.ystar);
+    r.details  = {{"alpha_m", j["minima"]["energy"]["alpha_m"].get<double>()}};
+    r.artifacts["front_K_csv"] = fixture + "/ystar-C-8/front_K.csv";
+    return r;
+  };
+  return m;
+}
+
+// The G-method on the fixture's DEM run, its outputs into the report's folder.
+Method fixture_gmethod()
+{
+  Method m;
+  m.key       = "g_method";
+  m.label     = "DEM G-method (fixture)";
+  m.paper_key = "g_method";
+  m.run       = [](const Specimen& s, const MethodContext& ctx) {
+    const std::string dir = fixture + "/dem-C-8", gdir = ctx.out_dir + "/gmethod-" + s.name;
+    const auto        g   = meshes::ChevronGeometry::from_notch(s.R, s.B, s.a0(), s.a1());
+    GMethodOptions    go;
+    go.E = 3.66e9, go.nu = 0.28, go.elastic_source = "test";
+    const auto gm = run_gmethod(read_ae_events(dir + "/ae_events.csv"),
+                                read_energy_samples(dir + "/energy.csv",
+                                                    dir + "/force_displacement.csv", true),
+                                g, go);
+    write_gmethod_outputs(gm, go, g, gdir, "test");
+    MethodResult r;
+    r.computed = !gm.regression.groups.empty();
+    r.kic      = gm.kic_plane_strain;
+    for (const auto& w : gm.warnings)
+      r.flag("G-method", w);
+    for (const auto& [role, f] : std::vector<std::pair<std::string, std::string>>{
+           {"energy_csv", dir + "/energy.csv"},
+           {"ae_events_csv", dir + "/ae_events.csv"},
+           {"force_displacement_csv", dir + "/force_displacement.csv"},
+           {"gmethod_json", gdir + "/gmethod.json"},
+           {"fronts_csv", gdir + "/fronts.csv"},
+           {"energy_area_csv", gdir + "/energy_area.csv"},
+           {"critical_front_csv", gdir + "/critical_front.csv"}})
+      r.artifacts[role] = f;
+    return r;
+  };
+  return m;
+}
 } // namespace
 
 TEST(Report, EveryCellIsFilledOrSaysWhyNot)
@@ -61,31 +145,34 @@ TEST(Report, EveryCellIsFilledOrSaysWhyNot)
   Method failing;
   failing.key   = "broken";
   failing.label = "a method that throws";
-  failing.run   = [](const Specimen&) -> MethodResult { throw std::runtime_error("no mesh"); };
-  const auto r  = dazhou({failing});
+  failing.run   = [](const Specimen&, const MethodContext&) -> MethodResult {
+    throw std::runtime_error("no mesh");
+  };
+  const auto r = dazhou({failing, pending_method("cohesive", "cohesive", "not in this build")});
   for (const auto& s : r.set.specimens)
   {
     EXPECT_TRUE(r.results.at(s.name).at("isrm").computed);
     const auto& b = r.results.at(s.name).at("broken");
     EXPECT_FALSE(b.computed);
     EXPECT_EQ(b.reason, "failed: no mesh");
+    EXPECT_EQ(r.results.at(s.name).at("cohesive").reason, "not in this build");
   }
-  ASSERT_EQ(r.summary.size(), 3u);
+  ASSERT_EQ(r.summary.size(), 4u);
   EXPECT_NEAR(r.summary[0].mean, 0.623e6, 0.001e6);
   EXPECT_NEAR(r.summary[1].vs_reference_percent, 28.0, 0.2);
   EXPECT_TRUE(r.summary[1].has_paper);
   EXPECT_EQ(r.summary[2].n, 0);
   const auto md = to_markdown(r);
   EXPECT_NE(md.find("| C-8 |"), std::string::npos);
-  EXPECT_NE(md.find("not computed: failed: no mesh"), std::string::npos);
+  EXPECT_NE(md.find("| a method that throws | C-8 | not computed | failed: no mesh |"),
+            std::string::npos);
+  EXPECT_EQ(stability_rows(r).size(), 8u); // two methods not computed on four specimens
 }
 
 TEST(Report, FilesAgreeWithTheTablesAndTheHtmlIsWellFormed)
 {
-  namespace fs = std::filesystem;
-  const auto dir = fs::temp_directory_path() / ("ccnbd-report-" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  auto r = dazhou();
+  const auto dir = scratch("dazhou");
+  auto       r   = dazhou();
   write_report(r, dir.string(), "test");
   for (const char* f : {"report.md", "report.html", "results.json", "kic_by_method.csv",
                         "kic_by_method.svg"})
@@ -105,4 +192,140 @@ TEST(Report, FilesAgreeWithTheTablesAndTheHtmlIsWellFormed)
   EXPECT_NE(html.find("<svg"), std::string::npos) << "figures are embedded";
   EXPECT_NE(html.find("0.717"), std::string::npos);
   fs::remove_all(dir);
+}
+
+// The whole report from prepared DEM and FEM outputs: every figure drawn or said why not, every
+// cell filled, results.json as the tables, ids unique in the page.
+TEST(Report, FromPreparedRunsEveryFigureAndCell)
+{
+  const auto    dir = scratch("fixture");
+  const auto    set = read_specimens(fixture + "/c8.csv");
+  auto          methods = file_ystar_methods(set);
+  MethodContext ctx;
+  ctx.out_dir = dir.string();
+  methods.push_back(fixture_stca());
+  methods.push_back(fixture_gmethod());
+  // A plug point as the lead will wire fem_curved: it reads the earlier g_method's front.
+  Method curved;
+  curved.key = "fem_curved";
+  curved.run = [](const Specimen&, const MethodContext& c) {
+    const auto* dem = c.earlier("g_method");
+    if (!dem || !dem->artifacts.count("critical_front_csv"))
+      return MethodResult::not_computed("no DEM critical front");
+    const auto front = read_front_polyline(dem->artifacts.at("critical_front_csv"));
+    return MethodResult::not_computed("Y* of a " + std::to_string(front.x.size()) +
+                                      "-point front: not in this build");
+  };
+  methods.push_back(curved);
+  methods.push_back(pending_method("fem_isok", "our FEM, iso-K front", "not in this build"));
+  auto r    = build_report(set, methods, 0.56e6, "SCB", ctx);
+  r.machine = this_machine("test");
+  FigureInputs in;
+  in.fem_convergence_csv = fixture + "/convergence.csv";
+  r.figures              = report_figures(r, in);
+  write_report(r, dir.string(), "test");
+
+  const auto& res = r.results.at("C-8");
+  ASSERT_TRUE(res.at("g_method").computed) << res.at("g_method").reason;
+  EXPECT_GT(res.at("g_method").kic, 0);
+  EXPECT_NE(res.at("fem_curved").reason.find("-point front"), std::string::npos);
+  std::set<std::string> drawn, not_drawn;
+  for (const auto& f : r.figures)
+  {
+    (f.computed() ? drawn : not_drawn).insert(f.id);
+    if (f.computed())
+    {
+      EXPECT_TRUE(fs::exists(dir / (f.id + ".svg"))) << f.id;
+      EXPECT_FALSE(slurp(dir / (f.id + ".csv")).empty()) << f.id;
+    }
+    else
+      EXPECT_FALSE(f.reason.empty()) << f.id;
+  }
+  for (const char* id : {"kic_by_method", "force_displacement", "fig4_energy_C-8",
+                         "fig6_outlines_C-8", "fig7_energy_area_C-8", "fig9_fronts_C-8",
+                         "front_K", "fem_convergence"})
+    EXPECT_TRUE(drawn.count(id)) << id;
+  EXPECT_TRUE(not_drawn.count("dem_resolution"));
+  // Fig. 9: STCA and DEM fronts drawn, the iso-K front marked not computed.
+  const auto fig9 = slurp(dir / "fig9_fronts_C-8.csv");
+  EXPECT_NE(fig9.find("\"DEM at peak force\""), std::string::npos);
+  EXPECT_NE(fig9.find("\"STCA at alpha_m = 0.529 (FEM)\""), std::string::npos);
+  const auto fig9svg = slurp(dir / "fig9_fronts_C-8.svg");
+  EXPECT_NE(fig9svg.find("iso-K front: not computed"), std::string::npos);
+
+  const auto html = slurp(dir / "report.html");
+  EXPECT_TRUE(balanced(html));
+  for (const auto& c : cells(html))
+    EXPECT_FALSE(c.empty()) << "an empty table cell";
+  std::set<std::string> ids;
+  static const std::regex id("id=\"([^\"]+)\"");
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), id); it != std::sregex_iterator();
+       ++it)
+    EXPECT_TRUE(ids.insert((*it)[1]).second) << "duplicate id " << (*it)[1];
+  EXPECT_GT(ids.size(), 5u);
+  EXPECT_NE(html.find("not computed: not in this build"), std::string::npos);
+
+  const auto j = nlohmann::json::parse(slurp(dir / "results.json"));
+  const auto& cell = j["specimens"][0]["methods"]["g_method"];
+  EXPECT_DOUBLE_EQ(cell["kic_Pa_sqrt_m"].get<double>(), res.at("g_method").kic);
+  EXPECT_EQ(cell["flags"].size(), res.at("g_method").flags.size());
+  EXPECT_EQ(j["stability"].size(), stability_rows(r).size());
+  EXPECT_EQ(j["figures"].size(), r.figures.size());
+  EXPECT_EQ(j["machine"]["cores"].get<unsigned>(), r.machine.cores);
+  EXPECT_FALSE(j["machine"]["cpu_model"].get<std::string>().empty());
+  // The table's K_IC of the G-method is the JSON's, to the printed digits.
+  char k[32];
+  std::snprintf(k, sizeof k, "%.3f", cell["kic_Pa_sqrt_m"].get<double>() / 1e6);
+  EXPECT_NE(html.find(std::string("<td>") + k), std::string::npos) << k;
+  fs::remove_all(dir);
+}
+
+TEST(ReportFigures, SvgIdsAreMadeUniqueAndPanelsStack)
+{
+  const std::string a = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"100\" height=\"50\">"
+                        "<clipPath id=\"c\"/><g clip-path=\"url(#c)\"/></svg>\n";
+  const auto        u = uniquify_svg_ids(a, "f1");
+  EXPECT_NE(u.find("id=\"f1-c\""), std::string::npos);
+  EXPECT_NE(u.find("url(#f1-c)"), std::string::npos);
+  EXPECT_EQ(u.find("id=\"c\""), std::string::npos);
+  const auto s = stack_svgs({a, a});
+  EXPECT_NE(s.find("height=\"100\""), std::string::npos);
+  EXPECT_NE(s.find("<svg x=\"0\" y=\"50\""), std::string::npos);
+  EXPECT_NE(s.find("url(#p0-c)"), std::string::npos);
+  EXPECT_NE(s.find("url(#p1-c)"), std::string::npos);
+  EXPECT_TRUE(balanced(s));
+}
+
+TEST(ReportFigures, SpeedAccuracyFromAStudyOrNotComputed)
+{
+  const auto none = dem_resolution_figure("");
+  EXPECT_FALSE(none.computed());
+  EXPECT_NE(none.reason.find("--dem-resolution"), std::string::npos);
+  // The columns of `ccnbd gmethod study` (study_levels.csv), coarse to fine.
+  const auto dir = scratch("study");
+  write_file_atomic((dir / "levels.csv").string(),
+                    "level,kic_mean_Pa_sqrt_m,kic_rel_to_finest,wall_mean_s\n"
+                    "l0,2.0e6,0.25,10\nl1,1.7e6,0.0625,40\nl2,1.6e6,0,160\n");
+  const auto f = dem_resolution_figure((dir / "levels.csv").string());
+  ASSERT_TRUE(f.computed());
+  EXPECT_NE(f.csv.find("40,0.0625"), std::string::npos);
+  write_file_atomic((dir / "bad.csv").string(), "level,particles\nl0,100\n");
+  EXPECT_THROW(dem_resolution_figure((dir / "bad.csv").string()), InputError);
+  fs::remove_all(dir);
+}
+
+TEST(ReportFigures, MissingRunsAreNotComputedWithTheReason)
+{
+  const auto   set = read_specimens(fixture + "/c8.csv");
+  MethodResult dem = MethodResult::not_computed("failed: scene not found");
+  const auto   f   = energy_partition_figure(set.specimens[0], dem);
+  EXPECT_FALSE(f.computed());
+  EXPECT_EQ(f.reason, "no DEM run (g_method: failed: scene not found)");
+  const auto r = dazhou();
+  for (const auto& fig : report_figures(r, {}))
+    EXPECT_FALSE(fig.computed()) << fig.id;
+  const auto figs = report_figures(r, {});
+  const auto k    = std::find_if(figs.begin(), figs.end(), [](auto& f) { return f.id == "front_K"; });
+  ASSERT_NE(k, figs.end());
+  EXPECT_EQ(k->reason, "no method left K along a front (fem_stca not selected)");
 }

@@ -1,0 +1,57 @@
+// The figures of the comparison report (issue 9), drawn from the files the runs left behind
+// (MethodResult::artifacts), each with the CSV behind it. A figure whose data is missing is
+// returned "not computed" with the reason, never drawn from made-up numbers. docs/report.md.
+#pragma once
+
+#include "ccnbd/compare/report.hpp"
+
+#include <string>
+#include <vector>
+
+namespace ccnbd::compare
+{
+struct FigureInputs
+{
+  /// `ccnbd ystar --convergence` output (level, wall_s, error_vs_finest, max_dofs, ...).
+  std::string fem_convergence_csv;
+  /// A DEM resolution study: columns wall_s and relative_error or kic_Pa_sqrt_m (the last row is
+  /// the finest); optional particles.
+  std::string dem_resolution_csv;
+};
+
+/// Every figure after Fig. 8, in report order: force-displacement, and per specimen with a DEM
+/// run Figs. 4, 6, 7, then Fig. 9 per specimen, K along the fronts, the speed-accuracy charts.
+std::vector<Figure> report_figures(const Report& r, const FigureInputs& in);
+
+/// DEM force against platen displacement for every specimen, the test's P_max as a dashed line.
+Figure force_displacement_figure(const Report& r);
+/// Fig. 4: energy partitions (Eqs. 4-8), AE rate (events per displacement increment) and force.
+Figure energy_partition_figure(const Specimen& s, const MethodResult& dem);
+/// Fig. 6: fracture outlines at the six stages on the crack plane (gmethod fronts.csv).
+Figure fracture_outline_figure(const Specimen& s, const MethodResult& dem);
+/// Fig. 7: accumulated fracture energy against fracture area with the regression line.
+Figure energy_area_figure(const Specimen& s, const MethodResult& dem);
+/// Fig. 9: critical fronts on the crack plane: STCA at alpha_m (fem_stca), DEM at peak
+/// (g_method), iso-K (fem_isok); each from its method's critical_front_csv (STCA: the straight
+/// front a_m = alpha_m R across the ligament), "not computed" in the legend when absent.
+Figure critical_fronts_figure(const Specimen& s, const std::map<std::string, MethodResult>& res);
+/// K along the front at P_max for every specimen and method with a front_K_csv artifact.
+Figure front_K_figure(const Report& r);
+/// Speed-accuracy of the FEM (error of Y*_min against the finest level versus wall time).
+Figure fem_convergence_figure(const std::string& csv_path);
+/// Speed-accuracy of the DEM resolution study.
+Figure dem_resolution_figure(const std::string& csv_path);
+
+/// A polyline on the crack plane (x_m, z_m columns), e.g. a critical front.
+struct Polyline
+{
+  std::vector<double> x, z; ///< [m]
+};
+Polyline read_front_polyline(const std::string& path);
+
+/// Prefixes every id="..." and its url(#...) / href="#..." references, so that several SVGs can
+/// live in one HTML page (each chart names its clip path "c").
+std::string uniquify_svg_ids(const std::string& svg, const std::string& prefix);
+/// Stacks complete SVG documents vertically into one (panels sharing an x axis).
+std::string stack_svgs(const std::vector<std::string>& panels);
+} // namespace ccnbd::compare

@@ -1,0 +1,385 @@
+// The figures of the comparison report (issue 9): each from the files its run left behind, with
+// the CSV behind it; "not computed: <reason>" where the data is missing.
+#include "ccnbd/compare/figures.hpp"
+
+#include "figures_util.hpp"
+
+#include "ccnbd/core/csv.hpp"
+#include "ccnbd/core/error.hpp"
+#include "ccnbd/core/numbers.hpp"
+#include "ccnbd/core/svg_plot.hpp"
+#include "ccnbd/meshes/chevron_geometry.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <sstream>
+
+namespace ccnbd::compare
+{
+using namespace figures_detail;
+
+Polyline read_front_polyline(const std::string& path)
+{
+  const auto t = read_csv_table(path);
+  Polyline   p;
+  p.x = t.values("x_m");
+  p.z = t.values("z_m");
+  if (p.x.size() < 2)
+    throw InputError(path + ": a front needs at least 2 points, found " +
+                     std::to_string(p.x.size()));
+  return p;
+}
+
+std::string uniquify_svg_ids(const std::string& svg, const std::string& prefix)
+{
+  std::string out = svg;
+  for (const std::string open : {"id=\"", "url(#", "href=\"#"})
+  {
+    std::size_t pos = 0;
+    while ((pos = out.find(open, pos)) != std::string::npos)
+    {
+      pos += open.size();
+      out.insert(pos, prefix + "-");
+      pos += prefix.size() + 1;
+    }
+  }
+  return out;
+}
+
+std::string stack_svgs(const std::vector<std::string>& panels)
+{
+  // Each panel keeps its own viewport (nested <svg x y width height viewBox>).
+  int                      W = 0, H = 0;
+  std::vector<std::string> bodies;
+  std::vector<int>         ys;
+  for (std::size_t k = 0; k < panels.size(); ++k)
+  {
+    const auto& p  = panels[k];
+    auto        at = [&](const std::string& key) {
+      const auto pos = p.find(key + "=\"");
+      return pos == std::string::npos ? 0 : std::atoi(p.c_str() + pos + key.size() + 2);
+    };
+    const int w = at("width"), h = at("height");
+    std::string body = uniquify_svg_ids(p, "p" + std::to_string(k));
+    const std::string head = "<svg xmlns=\"http://www.w3.org/2000/svg\" ";
+    if (body.rfind(head, 0) == 0)
+      body.replace(0, head.size(), "<svg x=\"0\" y=\"" + std::to_string(H) + "\" ");
+    bodies.push_back(body);
+    W = std::max(W, w);
+    H += h;
+  }
+  std::ostringstream os;
+  os << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
+     << "\" viewBox=\"0 0 " << W << " " << H << "\" font-family=\"sans-serif\" font-size=\"13\">\n";
+  for (const auto& b : bodies)
+    os << b;
+  os << "</svg>\n";
+  return os.str();
+}
+
+Figure force_displacement_figure(const Report& r)
+{
+  const std::string id = "force_displacement", title = "DEM force against displacement";
+  svg::Plot         p;
+  p.title  = "DEM force against platen displacement, test P_max dashed";
+  p.xlabel = "platen displacement [mm]";
+  p.ylabel = "force [kN]";
+  p.width  = 900;
+  std::ostringstream csv;
+  csv << "specimen,displacement_m,force_N\n";
+  std::vector<std::string> missing;
+  std::size_t              k = 0;
+  for (const auto& s : r.set.specimens)
+  {
+    const auto* dem = find_result(r.results.at(s.name), "g_method");
+    const auto  path = dem ? artifact(*dem, "force_displacement_csv") : "";
+    if (path.empty())
+    {
+      missing.push_back(s.name + ": " + (dem ? missing_dem(*dem, "force_displacement.csv")
+                                             : "g_method not selected"));
+      continue;
+    }
+    const auto t = read_csv_table(path);
+    const auto d = t.values("displacement_m"), f = t.values("force_N");
+    for (std::size_t i = 0; i < d.size(); ++i)
+      csv << s.name << "," << g9(d[i]) << "," << g9(f[i]) << "\n";
+    auto ser  = series(s.name + " DEM", d, f, 1e3, 1e-3);
+    ser.color = svg::palette_color(k);
+    p.series.push_back(ser);
+    svg::Series pm;
+    pm.label  = s.name + " test P_max";
+    pm.color  = ser.color;
+    pm.dashed = true;
+    pm.x      = {0, 1e3 * *std::max_element(d.begin(), d.end())};
+    pm.y      = {1e-3 * s.Pmax, 1e-3 * s.Pmax};
+    p.series.push_back(pm);
+    ++k;
+  }
+  if (p.series.empty())
+    return not_computed(id, title, missing.empty() ? "no specimens" : missing.front());
+  Figure fig;
+  fig.id      = id;
+  fig.title   = title;
+  fig.svg     = svg::to_svg(p);
+  fig.csv     = csv.str();
+  fig.caption = "Force on the loading platens against their displacement in the DEM test of "
+                "each specimen; dashed: the peak load P_max of the laboratory test (the specimen "
+                "file gives no measured curve)." +
+                (missing.empty() ? std::string() : " Not computed: " + missing.front() + ".");
+  return fig;
+}
+
+// Fig. 4 (Xu et al., Sect. 4.2): the energy books of Eqs. 4-8, the AE rate (events per
+// displacement increment) and the loading force against the displacement.
+Figure energy_partition_figure(const Specimen& s, const MethodResult& dem)
+{
+  const std::string id    = "fig4_energy_" + safe(s.name);
+  const std::string title = "Fig. 4: energy partitions, AE rate and force, " + s.name;
+  const auto        epath = artifact(dem, "energy_csv"), apath = artifact(dem, "ae_events_csv");
+  if (epath.empty())
+    return not_computed(id, title, missing_dem(dem, "energy.csv"));
+  if (apath.empty())
+    return not_computed(id, title, missing_dem(dem, "ae_events.csv"));
+  const auto e = read_csv_table(epath);
+  const auto d = e.values("displacement_m");
+  if (d.size() < 2)
+    return not_computed(id, title, epath + ": fewer than 2 energy samples");
+  const int fcol = e.find_column({"force_N", "platen_force_N"});
+  const struct
+  {
+    const char* col;
+    const char* label;
+  } books[] = {{"E_w_J", "boundary work E_w"},      {"E_c_J", "contact strain E_c"},
+               {"E_b_J", "bond strain E_b"},        {"E_k_J", "kinetic E_k"},
+               {"E_f_J", "friction E_f"},           {"E_d_J", "damping E_d"},
+               {"E_s_J", "fracture E_s"}};
+  const double dmax = *std::max_element(d.begin(), d.end());
+  // AE rate: events per displacement increment in 60 equal bins of the displacement.
+  const int           nb = 60;
+  const double        w  = dmax / nb;
+  std::vector<double> count(nb, 0.0);
+  const auto          ae = read_csv_table(apath);
+  const auto          ad = ae.values("displacement_m");
+  for (double x : ad)
+    if (x >= 0 && x <= dmax)
+      count[std::min(nb - 1, static_cast<int>(x / w))] += 1;
+  std::vector<double> bx, brate;
+  for (int b = 0; b < nb; ++b)
+  {
+    bx.push_back(b * w), brate.push_back(count[b] / w);
+    bx.push_back((b + 1) * w), brate.push_back(count[b] / w);
+  }
+  std::vector<std::string> cols = {"displacement_m"};
+  if (fcol >= 0)
+    cols.push_back("force_N");
+  svg::Plot pe, pa, pf;
+  for (auto* p : {&pe, &pa, &pf})
+  {
+    p->width = 900, p->height = 300, p->xmin = 0, p->xmax = 1e3 * dmax;
+    p->xlabel = "platen displacement [mm]";
+  }
+  pe.title  = s.name + ": energy partitions (Eqs. 4-8)";
+  pe.ylabel = "energy [J]";
+  std::vector<std::vector<double>> colv;
+  for (const auto& b : books)
+    if (e.find_column({b.col}) >= 0)
+    {
+      colv.push_back(e.values(b.col));
+      cols.push_back(b.col);
+      pe.series.push_back(series(b.label, d, colv.back(), 1e3, 1.0));
+    }
+  pa.title  = s.name + ": AE rate (" + std::to_string(ad.size()) + " events)";
+  pa.ylabel = "AE rate [events/mm]";
+  pa.series.push_back(series("AE rate", bx, brate, 1e3, 1e-3));
+  pa.series.back().color = "#555555";
+  pa.ymin = 0;
+  pf.title  = s.name + ": loading force";
+  pf.ylabel = "force [kN]";
+  std::vector<double> f;
+  if (fcol >= 0)
+  {
+    f = e.values(e.columns[fcol]);
+    pf.series.push_back(series("DEM force", d, f, 1e3, 1e-3));
+    pf.series.back().color = "#000000";
+  }
+  std::ostringstream csv;
+  for (std::size_t c = 0; c < cols.size(); ++c)
+    csv << (c ? "," : "") << cols[c];
+  csv << ",ae_rate_per_m\n";
+  for (std::size_t i = 0; i < d.size(); ++i)
+  {
+    csv << g9(d[i]);
+    if (fcol >= 0)
+      csv << "," << g9(f[i]);
+    for (const auto& v : colv)
+      csv << "," << g9(v[i]);
+    csv << "," << g9(count[std::clamp(static_cast<int>(d[i] / w), 0, nb - 1)] / w) << "\n";
+  }
+  Figure fig;
+  fig.id      = id;
+  fig.title   = title;
+  fig.svg     = stack_svgs({svg::to_svg(pe), svg::to_svg(pa), svg::to_svg(pf)});
+  fig.csv     = csv.str();
+  fig.caption = "Energy books of the DEM test of " + s.name +
+                " (Eqs. 4-8; E_s is the accumulated fracture energy), the AE rate (broken bonds "
+                "per mm of platen displacement, 60 bins) and the force, as in the paper's Fig. 4. "
+                "From " + epath + " and " + apath + ".";
+  return fig;
+}
+
+// Fig. 6 (Xu et al., Sect. 4.3): the fracture outline on the crack plane at the six stages.
+Figure fracture_outline_figure(const Specimen& s, const MethodResult& dem)
+{
+  const std::string id    = "fig6_outlines_" + safe(s.name);
+  const std::string title = "Fig. 6: fracture outlines at six stages, " + s.name;
+  const auto        path  = artifact(dem, "fronts_csv");
+  if (path.empty())
+    return not_computed(id, title, missing_dem(dem, "gmethod/fronts.csv"));
+  const auto               t  = read_csv_table(path);
+  const auto               sc = t.column("stage");
+  const auto               z = t.values("z_m"), xp = t.values("x_front_pos_m"),
+            xn = t.values("x_front_neg_m"), nx = t.values("notch_x_m");
+  // Stage names as written ("60% of peak", quoted in the file).
+  auto stage = [&](std::size_t i) {
+    std::string n = t.text[i][sc];
+    if (n.size() >= 2 && n.front() == '"' && n.back() == '"')
+      n = n.substr(1, n.size() - 2);
+    return n;
+  };
+  std::vector<std::string> stages;
+  for (std::size_t i = 0; i < t.rows.size(); ++i)
+    if (std::find(stages.begin(), stages.end(), stage(i)) == stages.end())
+      stages.push_back(stage(i));
+  svg::Plot p;
+  p.title        = s.name + ": fracture outline on the crack plane at six stages";
+  p.xlabel       = "x along the crack [mm]";
+  p.ylabel       = "z through the thickness [mm]";
+  p.equal_aspect = true;
+  p.width        = 900;
+  p.height       = 380;
+  p.xmin = -1e3 * s.R, p.xmax = 1e3 * s.R, p.ymin = -0.5e3 * s.B, p.ymax = 0.5e3 * s.B;
+  for (std::size_t k = 0; k < stages.size(); ++k)
+  {
+    svg::Series pos, neg;
+    pos.label = stages[k];
+    pos.style = neg.style = svg::Series::Style::line_points;
+    pos.color = neg.color = svg::palette_color(k);
+    for (std::size_t i = 0; i < t.rows.size(); ++i)
+      if (stage(i) == stages[k])
+      {
+        pos.x.push_back(1e3 * xp[i]), pos.y.push_back(1e3 * z[i]);
+        neg.x.push_back(1e3 * xn[i]), neg.y.push_back(1e3 * z[i]);
+      }
+    p.series.push_back(pos);
+    p.series.push_back(neg);
+  }
+  const auto g = meshes::ChevronGeometry::from_notch(s.R, s.B, s.a0(), s.a1());
+  for (double sign : {1.0, -1.0})
+  {
+    svg::Series n;
+    n.label  = sign > 0 ? "notch edge" : "";
+    n.color  = "#000000";
+    n.dashed = true;
+    for (int i = 0; i <= 40; ++i)
+    {
+      const double zz = -0.5 * s.B + s.B * i / 40.0;
+      n.x.push_back(sign * 1e3 * g.notch_half_length(zz)), n.y.push_back(1e3 * zz);
+    }
+    p.series.push_back(n);
+  }
+  (void)nx;
+  Figure fig;
+  fig.id      = id;
+  fig.title   = title;
+  fig.svg     = svg::to_svg(p);
+  fig.csv     = read_text_file(path, "fracture outlines");
+  fig.caption = "Front of the fracture on the crack plane y = 0 (both sides of the centre) at "
+                "60, 75, 90, 95 and 100 % of the peak force and at 95 % after it, by the "
+                "G-method's outline rule (docs/gmethod.md), as in the paper's Fig. 6; dashed: the "
+                "chevron notch edge. From " + path + ".";
+  return fig;
+}
+
+// Fig. 7 (Xu et al., Sect. 4.3, Eqs. 2-3): E_s against A with the regression G = dE_s/dA.
+Figure energy_area_figure(const Specimen& s, const MethodResult& dem)
+{
+  const std::string id    = "fig7_energy_area_" + safe(s.name);
+  const std::string title = "Fig. 7: fracture energy against area, " + s.name;
+  const auto path = artifact(dem, "energy_area_csv"), jpath = artifact(dem, "gmethod_json");
+  if (path.empty() || jpath.empty())
+    return not_computed(id, title, missing_dem(dem, "gmethod/energy_area.csv and gmethod.json"));
+  const auto t = read_csv_table(path);
+  const auto A = t.values("area_m2"), E = t.values("E_s_J");
+  const auto j = nlohmann::json::parse(read_text_file(jpath, "G-method summary"));
+  svg::Plot  p;
+  p.title  = s.name + ": accumulated fracture energy against fracture area";
+  p.xlabel = "fracture area A [mm^2]";
+  p.ylabel = "fracture energy E_s [J]";
+  p.width  = 900;
+  p.series.push_back(series("DEM samples", A, E, 1e6, 1.0, svg::Series::Style::points));
+  std::vector<double> fit(A.size(), nan_v);
+  std::string         fit_text = "no regression group";
+  const nlohmann::json* best   = nullptr;
+  const auto            groups   = j.value("groups", nlohmann::json::array());
+  for (const auto& g : groups)
+    if (!best || g.value("n", 0) > best->value("n", 0))
+      best = &g;
+  if (best)
+  {
+    const double G = best->value("G_J_per_m2", 0.0), c = best->value("intercept_J", 0.0);
+    const auto   i0 = std::min<std::size_t>(best->value("first_sample", 0), A.size() - 1);
+    const auto   i1 = std::min<std::size_t>(best->value("last_sample", 0), A.size() - 1);
+    svg::Series  l;
+    for (std::size_t i = i0; i <= i1; ++i)
+      fit[i] = c + G * A[i];
+    l.x      = {1e6 * A[i0], 1e6 * A[i1]};
+    l.y      = {c + G * A[i0], c + G * A[i1]};
+    l.dashed = true;
+    l.color  = "#d62728";
+    fit_text = "group " + std::to_string(best->value("group", 0)) + ", n = " +
+               std::to_string(best->value("n", 0)) + ", G = " + fmt(G, 1) + " J/m^2, R^2 = " +
+               fmt(best->value("R2", 0.0), 3);
+    l.label = "fit: G = " + fmt(G, 0) + " J/m^2";
+    p.series.push_back(l);
+  }
+  if (j.contains("peak"))
+  {
+    const double pa   = j["peak"].value("area_m2", nan_v);
+    const long   step = j["peak"].value("step", -1L);
+    const auto   st   = t.values("step");
+    for (std::size_t i = 0; i < st.size(); ++i)
+      if (static_cast<long>(st[i]) == step)
+      {
+        svg::Series pk;
+        pk.label = "peak force";
+        pk.style = svg::Series::Style::points;
+        pk.color = "#000000";
+        pk.x     = {1e6 * pa};
+        pk.y     = {E[i]};
+        p.series.push_back(pk);
+        break;
+      }
+  }
+  std::ostringstream csv;
+  csv << "step,area_m2,E_s_J,regression_E_s_J\n";
+  const auto st = t.values("step");
+  for (std::size_t i = 0; i < A.size(); ++i)
+    csv << g9(st[i]) << "," << g9(A[i]) << "," << g9(E[i]) << "," << g9(fit[i]) << "\n";
+  Figure fig;
+  fig.id      = id;
+  fig.title   = title;
+  fig.svg     = svg::to_svg(p);
+  fig.csv     = csv.str();
+  fig.caption = "Accumulated fracture energy E_s against the fracture area A in the DEM test of " +
+                s.name + "; dashed: the linear regression of the widest group around the peak (" +
+                fit_text + "); the G-method's G = " + fmt(j.value("G_J_per_m2", 0.0), 1) +
+                " J/m^2 is the mean over the groups (Eqs. 2-3; paper's Fig. 7). From " + path + ".";
+  return fig;
+}
+
+} // namespace ccnbd::compare
