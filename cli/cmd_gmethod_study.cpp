@@ -166,7 +166,7 @@ void add_study(CLI::App& app, Common& common)
   auto  a   = std::make_shared<StudyArgs>();
   auto* cmd = app.add_subcommand(
       "gmethod-study",
-      "G-method resolution study (issue 6): runs the DEM scene of every level (--seeds seeds at "
+      "G-method resolution study: runs the DEM scene of every level (--seeds seeds at "
       "the --seeded-levels coarsest levels, the scene's own seed at the others; seed k is the "
       "scene seed + k), the G-method on each run, and writes study_runs.csv, study_levels.csv, "
       "study.json (the cheapest level within --tolerance of the finest) and study.svg (K_IC +- "

@@ -13,11 +13,14 @@
 #include "ccnbd/core/version.hpp"
 #include "ccnbd/dem/run.hpp"
 #include "ccnbd/fem/contact.hpp"
+#include "ccnbd/fem/curved_front.hpp"
 #include "ccnbd/fem/elasticity.hpp"
 #include "ccnbd/fem/ystar.hpp"
 #include "ccnbd/meshes/ccnbd_mesh.hpp"
+#include "ccnbd/meshes/crack_front.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -56,7 +59,8 @@ std::string num(double v)
 }
 
 // Existing files of a run folder, by the roles the report's figures read (report.hpp).
-void add_artifacts(compare::MethodResult& r, const std::string& dir,
+void add_artifacts(compare::MethodResult&                                  r,
+                   const std::string&                                      dir,
                    const std::vector<std::pair<std::string, std::string>>& roles)
 {
   for (const auto& [role, file] : roles)
@@ -65,57 +69,67 @@ void add_artifacts(compare::MethodResult& r, const std::string& dir,
 }
 
 // The checks of a DEM run's summary.json that the stability section reports.
-void dem_flags(compare::MethodResult& r, const nlohmann::json& summary, const Specimen& s,
-               const std::string& path)
+void dem_flags(compare::MethodResult& r,
+               const nlohmann::json&  summary,
+               const Specimen&        s,
+               const std::string&     path)
 {
-  const double imb = summary.value("energy", nlohmann::json::object())
-                       .value("imbalance_over_E_w_worst", 0.0);
+  const double imb =
+      summary.value("energy", nlohmann::json::object()).value("imbalance_over_E_w_worst", 0.0);
   if (imb > 0.02)
-    r.flag("energy imbalance", path + ": energy books close only to " + num(100 * imb) +
-                                 " % of the boundary work (> 2 %)");
-  const double dt = summary.value("time_step_s", 0.0), dtc = summary.value("critical_time_step_s", 0.0);
+    r.flag("energy imbalance",
+           path + ": energy books close only to " + num(100 * imb) +
+               " % of the boundary work (> 2 %)");
+  const double dt  = summary.value("time_step_s", 0.0),
+               dtc = summary.value("critical_time_step_s", 0.0);
   if (dt > 0 && dtc > 0 && dt > dtc)
-    r.flag("unstable DEM step", path + ": time step " + num(dt) + " s above the critical " +
-                                  num(dtc) + " s");
+    r.flag("unstable DEM step",
+           path + ": time step " + num(dt) + " s above the critical " + num(dtc) + " s");
   const std::string stop = summary.value("stop_reason", std::string());
   if (!stop.empty() && stop.find("post-peak") == std::string::npos)
     r.flag("DEM stop", path + ": the run stopped before the post-peak criterion: " + stop);
   const long events = summary.value("ae", nlohmann::json::object()).value("events_up_to_peak", -1L);
   if (events >= 0 && events < 50)
-    r.flag("too few AE events", path + ": " + std::to_string(events) +
-                                  " AE events up to the peak (< 50)");
+    r.flag("too few AE events",
+           path + ": " + std::to_string(events) + " AE events up to the peak (< 50)");
   const double pmax = summary.value("peak_force_N", 0.0);
   if (pmax > 0 && std::abs(pmax / s.Pmax - 1) > 0.1)
-    r.flag("uncalibrated material", path + ": DEM peak force " + num(pmax) +
-                                      " N differs from the test's " + num(s.Pmax) +
-                                      " N by more than 10 %");
+    r.flag("uncalibrated material",
+           path + ": DEM peak force " + num(pmax) + " N differs from the test's " + num(s.Pmax) +
+               " N by more than 10 %");
 }
 
 // The G-method warning's kind, for the stability table's flag column.
 std::string gmethod_flag(const std::string& w)
 {
-  return w.find("R^2") != std::string::npos ? "poor R^2" :
-         w.find("events") != std::string::npos ? "too few AE events" :
-         w.find("area") != std::string::npos ? "fracture area" : "G-method";
+  return w.find("R^2") != std::string::npos      ? "poor R^2"
+         : w.find("events") != std::string::npos ? "too few AE events"
+         : w.find("area") != std::string::npos   ? "fracture area"
+                                                 : "G-method";
 }
 
 // The DEM G-method (issues 4 and 6): the scene of the specimen (the given scene with the
 // specimen swapped in), run to post-peak, then `ccnbd gmethod` on its output. A run whose
 // inputs (scene text, specimen row, toolkit version) did not change is reused from the cache;
 // --dem-run NAME=DIR takes an existing run instead.
-compare::Method dem_gmethod(const std::string& scene_path, const std::string& specimens_path,
-                            double E, double nu, const std::string& elastic_source,
+compare::Method dem_gmethod(const std::string&                 scene_path,
+                            const std::string&                 specimens_path,
+                            double                             E,
+                            double                             nu,
+                            const std::string&                 elastic_source,
                             std::map<std::string, std::string> given_runs)
 {
   compare::Method m;
   m.key       = "g_method";
   m.label     = "DEM G-method";
   m.paper_key = "g_method";
-  m.source    = "ccnbd dem run " + scene_path + " (specimen swapped in), then ccnbd gmethod with E = " +
-             num(E / 1e9) + " GPa, nu = " + num(nu) + " (" + elastic_source + ")";
+  m.source    = "ccnbd dem run " + scene_path +
+             " (specimen swapped in), then ccnbd gmethod with E = " + num(E / 1e9) +
+             " GPa, nu = " + num(nu) + " (" + elastic_source + ")";
   for (const auto& [name, dir] : given_runs)
     m.source += "; " + name + ": the given run " + dir;
-  m.run = [=](const Specimen& s, const compare::MethodContext& ctx) {
+  m.run = [=](const Specimen& s, const compare::MethodContext& ctx)
+  {
     compare::MethodResult r;
     std::string           dir;
     if (const auto it = given_runs.find(s.name); it != given_runs.end())
@@ -126,11 +140,11 @@ compare::Method dem_gmethod(const std::string& scene_path, const std::string& sp
     }
     else
     {
-      const std::string scene_text = read_text_file(scene_path, "DEM scene") +
-                                     "\n[scene]\nspecimen = " + s.name + "\nspecimens = " +
-                                     fs::absolute(specimens_path).string() + "\n";
-      const std::string key = fnv1a(scene_text + specimen_row(s) + version_string());
-      dir                   = ctx.cache_dir + "/dem-" + s.name + "-" + key;
+      const std::string scene_text =
+          read_text_file(scene_path, "DEM scene") + "\n[scene]\nspecimen = " + s.name +
+          "\nspecimens = " + fs::absolute(specimens_path).string() + "\n";
+      const std::string key        = fnv1a(scene_text + specimen_row(s) + version_string());
+      dir                          = ctx.cache_dir + "/dem-" + s.name + "-" + key;
       const std::string scene_file = ctx.cache_dir + "/scene-" + s.name + "-" + key + ".toml";
       r.artifacts["scene"]         = scene_file;
       r.cached                     = fs::exists(dir + "/summary.json");
@@ -149,23 +163,25 @@ compare::Method dem_gmethod(const std::string& scene_path, const std::string& sp
     }
     const std::string summary_path = dir + "/summary.json";
     const auto        summary = nlohmann::json::parse(read_text_file(summary_path, "DEM summary"));
-    r.seed           = summary.value("seed", -1L);
-    r.compute_wall_s = summary.value("wall_seconds", 0.0);
-    const auto g     = meshes::ChevronGeometry::from_notch(s.R, s.B, s.a0(), s.a1());
+    r.seed                    = summary.value("seed", -1L);
+    r.compute_wall_s          = summary.value("wall_seconds", 0.0);
+    const auto              g = meshes::ChevronGeometry::from_notch(s.R, s.B, s.a0(), s.a1());
     compare::GMethodOptions go;
     go.E              = E;
     go.nu             = nu;
     go.elastic_source = elastic_source;
     const auto gm     = compare::run_gmethod(
-      compare::read_ae_events(dir + "/ae_events.csv"),
-      compare::read_energy_samples(dir + "/energy.csv", dir + "/force_displacement.csv",
-                                   go.subtract_damping),
-      g, go);
+        compare::read_ae_events(dir + "/ae_events.csv"),
+        compare::read_energy_samples(
+            dir + "/energy.csv", dir + "/force_displacement.csv", go.subtract_damping),
+        g,
+        go);
     // The G-method's files of a given run go to the report's folder, never into that run.
-    const std::string gdir = given_runs.count(s.name) ? ctx.out_dir + "/gmethod-" + s.name
-                                                      : dir + "/gmethod";
+    const std::string gdir =
+        given_runs.count(s.name) ? ctx.out_dir + "/gmethod-" + s.name : dir + "/gmethod";
     compare::write_gmethod_outputs(gm, go, g, gdir, "ccnbd report");
-    add_artifacts(r, dir,
+    add_artifacts(r,
+                  dir,
                   {{"run_dir", "."},
                    {"parameters", "used_parameters.toml"},
                    {"summary_json", "summary.json"},
@@ -173,7 +189,8 @@ compare::Method dem_gmethod(const std::string& scene_path, const std::string& sp
                    {"ae_events_csv", "ae_events.csv"},
                    {"force_displacement_csv", "force_displacement.csv"}});
     r.artifacts["run_dir"] = dir;
-    add_artifacts(r, gdir,
+    add_artifacts(r,
+                  gdir,
                   {{"gmethod_json", "gmethod.json"},
                    {"fronts_csv", "fronts.csv"},
                    {"energy_area_csv", "energy_area.csv"},
@@ -204,9 +221,9 @@ compare::Method dem_gmethod(const std::string& scene_path, const std::string& sp
 // energy definition, Eq. 1, and the flags of the crack lengths near alpha_m.
 compare::MethodResult stca_from_dir(const Specimen& s, const std::string& dir)
 {
-  const std::string path = dir + "/ystar.json";
-  const auto        j    = nlohmann::json::parse(read_text_file(path, "FEM Y* result"));
-  const auto&       e    = j.at("minima").at("energy");
+  const std::string     path = dir + "/ystar.json";
+  const auto            j    = nlohmann::json::parse(read_text_file(path, "FEM Y* result"));
+  const auto&           e    = j.at("minima").at("energy");
   compare::MethodResult res;
   res.computed       = true;
   res.ystar          = e.at("ymin").get<double>();
@@ -222,18 +239,17 @@ compare::MethodResult stca_from_dir(const Specimen& s, const std::string& dir)
     if (std::abs(a - am) >= 0.05)
       continue;
     if (!p.value("converged", true))
-      res.flag("unconverged solve", path + ": alpha " + num(a) + ": the linear solver did not converge");
+      res.flag("unconverged solve",
+               path + ": alpha " + num(a) + ": the linear solver did not converge");
     for (const auto& f : p.value("flags", std::vector<std::string>{}))
       res.flag(f.substr(0, f.find(':')), path + ": alpha " + num(a) + ": " + f);
   }
-  res.details = {{"ymin", res.ystar},
-                 {"alpha_m", am},
-                 {"definition", "energy"},
-                 {"run_dir", dir}};
+  res.details = {{"ymin", res.ystar}, {"alpha_m", am}, {"definition", "energy"}, {"run_dir", dir}};
   for (const char* d : {"mid", "meanK", "compliance"})
     if (j["minima"].contains(d))
       res.details[std::string("ymin_") + d] = j["minima"][d].value("ymin", 0.0);
-  add_artifacts(res, dir,
+  add_artifacts(res,
+                dir,
                 {{"ystar_json", "ystar.json"},
                  {"front_K_csv", "front_K.csv"},
                  {"parameters", "parameters.toml"}});
@@ -252,7 +268,8 @@ compare::Method fem_stca(std::map<std::string, std::string> given_runs)
   m.label  = "our FEM, STCA Y*_min";
   m.source = "ccnbd ystar at the default level (P2, 1/8 model, Hertz load patch, energy-averaged "
              "Y* along the front, fitted minimum), then Eq. 1";
-  m.run    = [=](const Specimen& s, const compare::MethodContext& ctx) {
+  m.run    = [=](const Specimen& s, const compare::MethodContext& ctx)
+  {
     if (const auto it = given_runs.find(s.name); it != given_runs.end())
     {
       log::info("report: FEM Y* of " + s.name + " given: " + it->second);
@@ -261,11 +278,12 @@ compare::Method fem_stca(std::map<std::string, std::string> given_runs)
       return r;
     }
     fem::ensure_mpi();
-    ParameterSet      fp  = fem::ystar_parameters();
-    ParameterSet      mp  = fem::ystar_mesh_parameters();
-    const std::string key = fnv1a(fp.to_string() + mp.to_string() + specimen_row(s) + version_string());
-    const std::string dir = ctx.cache_dir + "/ystar-" + s.name + "-" + key;
-    const bool cached     = fs::exists(dir + "/ystar.json") && fs::exists(dir + "/front_K.csv");
+    ParameterSet      fp = fem::ystar_parameters();
+    ParameterSet      mp = fem::ystar_mesh_parameters();
+    const std::string key =
+        fnv1a(fp.to_string() + mp.to_string() + specimen_row(s) + version_string());
+    const std::string dir    = ctx.cache_dir + "/ystar-" + s.name + "-" + key;
+    const bool        cached = fs::exists(dir + "/ystar.json") && fs::exists(dir + "/front_K.csv");
     if (cached)
       log::info("report: FEM Y* of " + s.name + " reused from " + dir);
     else
@@ -284,10 +302,72 @@ compare::Method fem_stca(std::map<std::string, std::string> given_runs)
   return m;
 }
 
+// Our FEM with the DEM's curved critical front (docs/fem-curved.md): Y* of the G-method's
+// critical front at peak (energy-averaged along the front), then Eq. 1 with it. Needs g_method
+// to have run before on the same specimen; cached like fem_stca, plus the front file's text.
+compare::Method fem_curved()
+{
+  compare::Method m;
+  m.key    = "fem_curved";
+  m.label  = "our FEM, DEM critical front";
+  m.source = "ccnbd front ystar on the G-method's critical front at peak (P2, 1/8 or 1/4 model, "
+             "energy-averaged Y*), then Eq. 1";
+  m.run    = [](const Specimen& s, const compare::MethodContext& ctx)
+  {
+    const auto* dem = ctx.earlier("g_method");
+    if (!dem || !dem->computed || !dem->artifacts.count("critical_front_csv"))
+      return compare::MethodResult::not_computed(
+          "no DEM critical front (list g_method before fem_curved; it did not run or failed)");
+    const std::string front_csv = dem->artifacts.at("critical_front_csv");
+    if (!fs::exists(front_csv))
+      return compare::MethodResult::not_computed("the G-method left no " + front_csv);
+    fem::ensure_mpi();
+    const ParameterSet fp = fem::curved_front_parameters();
+    const ParameterSet mp = fem::ystar_mesh_parameters();
+    const std::string  key =
+        fnv1a(fp.to_string() + mp.to_string() + specimen_row(s) +
+              read_text_file(front_csv, "DEM critical front") + version_string());
+    const std::string dir = ctx.cache_dir + "/curved-" + s.name + "-" + key;
+    const bool cached = fs::exists(dir + "/front_ystar.json") && fs::exists(dir + "/front_K.csv");
+    const auto t0     = std::chrono::steady_clock::now();
+    if (!cached)
+    {
+      log::info("report: FEM Y* of the DEM critical front of " + s.name);
+      const auto setup = fem::curved_front_setup(s, fp, mp, dir + "/meshes");
+      const auto f =
+          fem::curved_front_ystar(setup, meshes::read_front_csv(front_csv), s.name, front_csv);
+      write_file_atomic(dir + "/front_K.csv", fem::front_K_csv({f}, setup.scale));
+      write_json_summary(dir + "/front_ystar.json", fem::to_json(f), "ccnbd report");
+      write_file_atomic(dir + "/parameters.toml", fp.to_string() + "\n" + mp.to_string());
+    }
+    const auto j =
+        nlohmann::json::parse(read_text_file(dir + "/front_ystar.json", "curved-front result"));
+    compare::MethodResult r;
+    r.computed = true;
+    r.cached   = cached;
+    r.ystar    = j.at("Y_energy").get<double>();
+    r.kic      = compare::kic_from_ystar(s.Pmax, s.B, s.D(), r.ystar);
+    if (j.contains("flags"))
+      for (const auto& w : j.at("flags"))
+      {
+        const std::string t = w.get<std::string>();
+        r.flag(t.substr(0, t.find(':')), "front_ystar.json: " + t);
+      }
+    r.details        = j;
+    r.compute_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.artifacts["front_K_csv"] = dir + "/front_K.csv";
+    r.artifacts["parameters"]  = dir + "/parameters.toml";
+    r.artifacts["run_dir"]     = dir;
+    return r;
+  };
+  return m;
+}
+
 // NAME=DIR pairs of --dem-run / --fem-run: every NAME a specimen of the file, every DIR a folder.
 std::map<std::string, std::string> runs_by_specimen(const std::vector<std::string>& pairs,
-                                                    const SpecimenSet& set, const std::string& opt,
-                                                    const std::string& needed_file)
+                                                    const SpecimenSet&              set,
+                                                    const std::string&              opt,
+                                                    const std::string&              needed_file)
 {
   std::map<std::string, std::string> m;
   for (const auto& p : pairs)
@@ -296,8 +376,9 @@ std::map<std::string, std::string> runs_by_specimen(const std::vector<std::strin
     if (eq == std::string::npos || eq == 0 || eq + 1 == p.size())
       throw InputError(opt + ": '" + p + "': expected SPECIMEN=DIR");
     const std::string name = p.substr(0, eq), dir = p.substr(eq + 1);
-    const bool        known = std::any_of(set.specimens.begin(), set.specimens.end(),
-                                          [&](const Specimen& s) { return s.name == name; });
+    const bool        known = std::any_of(set.specimens.begin(),
+                                   set.specimens.end(),
+                                   [&](const Specimen& s) { return s.name == name; });
     if (!known)
       throw InputError(opt + ": specimen '" + name + "' is not in " + set.path);
     if (!fs::exists(dir + "/" + needed_file))
@@ -311,10 +392,10 @@ void add_report(CLI::App& app, Common& common)
 {
   struct Options
   {
-    std::string specimens, out = "out/report", reference;
-    std::string dem_scene = "data/scenes/ccnbd-c8-coarse.toml";
-    std::vector<std::string> methods = {"isrm",     "wang2013",   "fem_stca", "g_method",
-                                        "fem_curved", "fem_isok", "cohesive"};
+    std::string              specimens, out = "out/report", reference;
+    std::string              dem_scene = "data/scenes/ccnbd-c8-coarse.toml";
+    std::vector<std::string> methods   = {
+          "isrm", "wang2013", "fem_stca", "g_method", "fem_curved", "fem_isok", "cohesive"};
     std::vector<std::string> dem_runs, fem_runs;
     std::string              fem_convergence, dem_resolution;
     int                      threads = 1;
@@ -322,104 +403,125 @@ void add_report(CLI::App& app, Common& common)
   };
   auto  opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
-    "report",
-    "The comparison report: K_IC of every specimen by every method (ISRM and Wang et al. Y* from "
-    "the specimen file, our FEM under STCA and with curved fronts, the DEM G-method, the "
-    "cohesive model) against the SCB reference; writes report.html, report.md, results.json, "
-    "the figures (SVG, PNG with rsvg-convert) and the CSV behind every figure.");
+      "report",
+      "The comparison report: K_IC of every specimen by every method (ISRM and Wang et al. Y* from "
+      "the specimen file, our FEM under STCA and with curved fronts, the DEM G-method, the "
+      "cohesive model) against the SCB reference; writes report.html, report.md, results.json, "
+      "the figures (SVG, PNG with rsvg-convert) and the CSV behind every figure.");
   cmd->add_option("-s,--specimens", opt->specimens, "specimen CSV file (lengths in mm, load in N)")
-    ->required()
-    ->check(CLI::ExistingFile);
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("-o,--out", opt->out, "output directory")->capture_default_str();
-  cmd->add_option("--reference", opt->reference,
+  cmd->add_option("--reference",
+                  opt->reference,
                   "reference values (quantity,value,unit,source); default: data/reference-kic.csv "
                   "next to the specimen file")
-    ->check(CLI::ExistingFile);
-  cmd->add_option("--dem-scene", opt->dem_scene,
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--dem-scene",
+                  opt->dem_scene,
                   "DEM scene for the G-method (the specimen is swapped in per row)")
-    ->capture_default_str()
-    ->check(CLI::ExistingFile);
-  cmd->add_option("--methods", opt->methods,
+      ->capture_default_str()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--methods",
+                  opt->methods,
                   "methods to run, in this order (a method may use the results of earlier ones): "
                   "the Y* columns of the file (isrm, wang2013, ...), fem_stca, g_method, "
                   "fem_curved, fem_isok, cohesive")
-    ->delimiter(',')
-    ->capture_default_str();
-  cmd->add_option("--dem-run", opt->dem_runs,
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--dem-run",
+                  opt->dem_runs,
                   "SPECIMEN=DIR: use this `ccnbd dem run` output instead of running the scene")
-    ->delimiter(',');
-  cmd->add_option("--fem-run", opt->fem_runs,
+      ->delimiter(',');
+  cmd->add_option("--fem-run",
+                  opt->fem_runs,
                   "SPECIMEN=DIR: use this `ccnbd ystar` output (ystar.json, front_K.csv) instead "
                   "of computing Y*")
-    ->delimiter(',');
-  cmd->add_option("--fem-convergence", opt->fem_convergence,
+      ->delimiter(',');
+  cmd->add_option("--fem-convergence",
+                  opt->fem_convergence,
                   "convergence.csv of `ccnbd ystar --convergence` (speed-accuracy chart)")
-    ->check(CLI::ExistingFile);
-  cmd->add_option("--dem-resolution", opt->dem_resolution,
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--dem-resolution",
+                  opt->dem_resolution,
                   "DEM resolution study CSV: wall_s and relative_error or kic_Pa_sqrt_m")
-    ->check(CLI::ExistingFile);
-  cmd->add_flag("--no-png", opt->no_png, "no PNG copies of the figures (default: with rsvg-convert)");
+      ->check(CLI::ExistingFile);
+  cmd->add_flag(
+      "--no-png", opt->no_png, "no PNG copies of the figures (default: with rsvg-convert)");
   cmd->add_option("--threads", opt->threads, "threads of the DEM runs")->check(CLI::Range(1, 256));
-  cmd->callback([opt, &common] {
-    // Everything that can be wrong with the input is checked before anything is written.
-    const auto set = read_specimens(opt->specimens);
-    const auto ref_path =
-      opt->reference.empty()
-        ? (fs::path(opt->specimens).parent_path() / "reference-kic.csv").string()
-        : opt->reference;
-    const auto refs = read_reference_values(ref_path);
-    const auto it   = refs.find("kic_scb_dazhou_mean");
-    if (it == refs.end())
-      throw InputError(ref_path + ": no quantity 'kic_scb_dazhou_mean' (the SCB reference K_IC)");
-    // E and nu of the DEM material: our UCS scene is not calibrated yet, so the paper's UCS
-    // values (Sect. 4.1) are used, and the report says so.
-    const auto E_ref = refs.find("dem_E_ucs"), nu_ref = refs.find("dem_nu_ucs");
-    if (E_ref == refs.end() || nu_ref == refs.end())
-      throw InputError(ref_path + ": no quantities 'dem_E_ucs' and 'dem_nu_ucs'");
-    const auto dem_runs = runs_by_specimen(opt->dem_runs, set, "--dem-run", "summary.json");
-    const auto fem_runs = runs_by_specimen(opt->fem_runs, set, "--fem-run", "ystar.json");
-
-    std::vector<compare::Method> all = compare::file_ystar_methods(set);
-    all.push_back(fem_stca(fem_runs));
-    all.push_back(dem_gmethod(opt->dem_scene, opt->specimens, E_ref->second.value,
-                              nu_ref->second.value,
-                              "the paper's UCS values, " + E_ref->second.source, dem_runs));
-    // Plug points (docs/report.md): replace a pending method by its run function.
-    all.push_back(compare::pending_method(
-      "fem_curved", "our FEM, DEM critical front",
-      "not available in this build yet (issue 7: Y* of the DEM critical front)"));
-    all.push_back(compare::pending_method("fem_isok", "our FEM, iso-K front",
-                                          "not available in this build yet (issue 7: iso-K front)"));
-    all.push_back(compare::pending_method("cohesive", "cohesive-crack model",
-                                          "not available in this build yet (issue 8: ccnbd cohesive)"));
-    std::vector<compare::Method> methods;
-    for (const auto& key : opt->methods)
-    {
-      const auto m = std::find_if(all.begin(), all.end(), [&](auto& x) { return x.key == key; });
-      if (m == all.end())
+  cmd->callback(
+      [opt, &common]
       {
-        std::string valid;
-        for (const auto& x : all)
-          valid += (valid.empty() ? "" : ", ") + x.key;
-        throw InputError("--methods: unknown method '" + key + "' (valid: " + valid + ")");
-      }
-      methods.push_back(*m);
-    }
-    compare::MethodContext ctx;
-    ctx.out_dir   = opt->out;
-    ctx.cache_dir = opt->out + "/cache";
-    ctx.threads   = opt->threads;
-    auto report   = compare::build_report(set, methods, it->second.value, it->second.source, ctx);
-    report.machine = compare::this_machine(fem::backend_versions());
-    report.inputs  = {{"specimen file", fs::absolute(opt->specimens).string()},
-                      {"reference values", fs::absolute(ref_path).string()}};
-    if (std::find(opt->methods.begin(), opt->methods.end(), "g_method") != opt->methods.end())
-      report.inputs.push_back({"DEM scene", fs::absolute(opt->dem_scene).string()});
-    log::info("report: figures");
-    report.figures = compare::report_figures(report, {opt->fem_convergence, opt->dem_resolution});
-    compare::write_report(report, opt->out, common.command_line, !opt->no_png);
-    log::info("wrote " + opt->out + "/report.html, report.md, results.json");
-  });
+        // Everything that can be wrong with the input is checked before anything is written.
+        const auto set = read_specimens(opt->specimens);
+        const auto ref_path =
+            opt->reference.empty()
+                ? (fs::path(opt->specimens).parent_path() / "reference-kic.csv").string()
+                : opt->reference;
+        const auto refs = read_reference_values(ref_path);
+        const auto it   = refs.find("kic_scb_dazhou_mean");
+        if (it == refs.end())
+          throw InputError(ref_path +
+                           ": no quantity 'kic_scb_dazhou_mean' (the SCB reference K_IC)");
+        // E and nu of the DEM material: our UCS scene is not calibrated yet, so the paper's UCS
+        // values (Sect. 4.1) are used, and the report says so.
+        const auto E_ref = refs.find("dem_E_ucs"), nu_ref = refs.find("dem_nu_ucs");
+        if (E_ref == refs.end() || nu_ref == refs.end())
+          throw InputError(ref_path + ": no quantities 'dem_E_ucs' and 'dem_nu_ucs'");
+        const auto dem_runs = runs_by_specimen(opt->dem_runs, set, "--dem-run", "summary.json");
+        const auto fem_runs = runs_by_specimen(opt->fem_runs, set, "--fem-run", "ystar.json");
+
+        std::vector<compare::Method> all = compare::file_ystar_methods(set);
+        all.push_back(fem_stca(fem_runs));
+        all.push_back(dem_gmethod(opt->dem_scene,
+                                  opt->specimens,
+                                  E_ref->second.value,
+                                  nu_ref->second.value,
+                                  "the paper's UCS values, " + E_ref->second.source,
+                                  dem_runs));
+        // Plug points (docs/report.md): replace a pending method by its run function.
+        all.push_back(fem_curved());
+        all.push_back(compare::pending_method(
+            "fem_isok",
+            "our FEM, iso-K front",
+            "not in the default report: the iso-K family (ccnbd front isok, docs/fem-curved.md) "
+            "takes "
+            "minutes per specimen and does not yet converge to 2 % on the CCNBD"));
+        all.push_back(compare::pending_method(
+            "cohesive",
+            "cohesive-crack model",
+            "not in the default report: the CCNBD cohesive run (ccnbd cohesive, docs/cohesive.md) "
+            "does not reach a peak yet"));
+        std::vector<compare::Method> methods;
+        for (const auto& key : opt->methods)
+        {
+          const auto m =
+              std::find_if(all.begin(), all.end(), [&](auto& x) { return x.key == key; });
+          if (m == all.end())
+          {
+            std::string valid;
+            for (const auto& x : all)
+              valid += (valid.empty() ? "" : ", ") + x.key;
+            throw InputError("--methods: unknown method '" + key + "' (valid: " + valid + ")");
+          }
+          methods.push_back(*m);
+        }
+        compare::MethodContext ctx;
+        ctx.out_dir   = opt->out;
+        ctx.cache_dir = opt->out + "/cache";
+        ctx.threads   = opt->threads;
+        auto report = compare::build_report(set, methods, it->second.value, it->second.source, ctx);
+        report.machine = compare::this_machine(fem::backend_versions());
+        report.inputs  = {{"specimen file", fs::absolute(opt->specimens).string()},
+                          {"reference values", fs::absolute(ref_path).string()}};
+        if (std::find(opt->methods.begin(), opt->methods.end(), "g_method") != opt->methods.end())
+          report.inputs.push_back({"DEM scene", fs::absolute(opt->dem_scene).string()});
+        log::info("report: figures");
+        report.figures =
+            compare::report_figures(report, {opt->fem_convergence, opt->dem_resolution});
+        compare::write_report(report, opt->out, common.command_line, !opt->no_png);
+        log::info("wrote " + opt->out + "/report.html, report.md, results.json");
+      });
 }
 } // namespace
 

@@ -116,8 +116,12 @@ void add_ystar(CLI::App& app, Common& common)
         {
           if (opt->specimen.empty())
             throw InputError("--front: needs --specimen (one specimen per front)");
-          run_front_ystar(FrontArgs{opt->specimens, opt->specimen, opt->out, opt->params,
-                                    opt->mesh_params, opt->sets},
+          run_front_ystar(FrontArgs{opt->specimens,
+                                    opt->specimen,
+                                    opt->out,
+                                    opt->params,
+                                    opt->mesh_params,
+                                    opt->sets},
                           opt->front,
                           common.command_line);
           return;
