@@ -7,6 +7,8 @@
 #include "ccnbd/fem/ystar.hpp"
 #include "ccnbd/meshes/ccnbd_mesh.hpp"
 
+#include "fem_test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,32 +21,18 @@ namespace
 {
 std::string workdir(const std::string& name)
 {
-  return (std::filesystem::temp_directory_path() /
-          ("ccnbd-test-curved-" + std::to_string(::getpid()) + "-" + name))
-    .string();
+  return test::workdir("curved", name);
 }
-
 Specimen c8()
 {
-  const auto set = read_specimens(CCNBD_SOURCE_DIR "/data/dazhou-ccnbd.csv");
-  for (const auto& s : set.specimens)
-    if (s.name == "C-8")
-      return s;
-  throw std::runtime_error("C-8 missing");
+  return test::dazhou_specimen("C-8");
 }
-
-ParameterSet coarse_mesh()
-{
-  auto m = meshes::ccnbd_mesh_parameters();
-  m.set("mesh.h_front", "1.2e-3");
-  m.set("mesh.h_global", "8e-3");
-  return m;
-}
+using test::coarse_mesh;
 
 /// Straight front x = a over the whole thickness, ends inside the notch (clipped at the edge).
 std::vector<fem::Point2> straight(const meshes::ChevronGeometry& g, double a, int n = 9)
 {
-  const double        zb = 0.5 * g.ligament_width(a), ze = zb + 0.4 * (0.5 * g.B - zb);
+  const double             zb = 0.5 * g.ligament_width(a), ze = zb + 0.4 * (0.5 * g.B - zb);
   std::vector<fem::Point2> f;
   for (int i = 0; i < n; ++i)
     f.push_back({a, -ze + 2 * ze * i / (n - 1.0)});
@@ -60,13 +48,13 @@ TEST(CurvedFront, StraightPolylineReproducesTheStcaWithinPointThreePercent)
   fp.set("ystar.alpha_min", "0.55");
   const auto stca = fem::compute_ystar(s, fp, coarse_mesh(), workdir("stca"));
 
-  const auto setup = fem::curved_front_setup(s, fem::curved_front_parameters(), coarse_mesh(),
-                                             workdir("poly"));
+  const auto setup =
+      fem::curved_front_setup(s, fem::curved_front_parameters(), coarse_mesh(), workdir("poly"));
   // three points over the whole thickness, ends inside the notch: clipped at both edges,
   // recognised as symmetric and halved, it is the STCA's crack and mesh exactly (a polyline with
   // intermediate vertices is another mesh of the same crack: 0.7 % on Y*_G at this coarse level)
-  const auto r = fem::curved_front_ystar(setup, straight(setup.geometry, 0.55 * s.R, 3),
-                                         "straight", "test polyline");
+  const auto r = fem::curved_front_ystar(
+      setup, straight(setup.geometry, 0.55 * s.R, 3), "straight", "test polyline");
   EXPECT_EQ(r.model, meshes::Model::eighth); // symmetric: 1/8 model
   EXPECT_NEAR(r.alpha_equivalent, 0.55, 1e-6);
   EXPECT_NEAR(r.area_ligament, setup.geometry.ligament_area(0.55 * s.R), 1e-9);
@@ -80,10 +68,10 @@ TEST(CurvedFront, StraightPolylineReproducesTheStcaWithinPointThreePercent)
 
 TEST(CurvedFront, AsymmetricFrontUsesTheQuarterModelAndSymmetricTheEighth)
 {
-  const auto s     = c8();
-  auto       fp    = fem::curved_front_parameters();
-  const auto setup = fem::curved_front_setup(s, fp, coarse_mesh(), workdir("asym"));
-  const auto& g    = setup.geometry;
+  const auto  s     = c8();
+  auto        fp    = fem::curved_front_parameters();
+  const auto  setup = fem::curved_front_setup(s, fp, coarse_mesh(), workdir("asym"));
+  const auto& g     = setup.geometry;
   // tilted front: x from 0.50 R (lower) to 0.58 R (upper edge side)
   std::vector<fem::Point2> tilted;
   const double             zb = 0.5 * g.ligament_width(0.5 * s.R);
@@ -108,9 +96,9 @@ TEST(CurvedFront, AsymmetricFrontUsesTheQuarterModelAndSymmetricTheEighth)
 
 TEST(CurvedFront, FrontOutsideTheLigamentIsAClearError)
 {
-  const auto s     = c8();
-  const auto setup = fem::curved_front_setup(s, fem::curved_front_parameters(), coarse_mesh(),
-                                             workdir("bad"));
+  const auto s = c8();
+  const auto setup =
+      fem::curved_front_setup(s, fem::curved_front_parameters(), coarse_mesh(), workdir("bad"));
   // x = 0.2 R lies inside the notch (a0 = 0.241 R) at mid-thickness
   std::vector<fem::Point2> f = {{0.30 * s.R, -0.010}, {0.20 * s.R, 0.0}, {0.30 * s.R, 0.010}};
   try

@@ -5,6 +5,8 @@
 #include "ccnbd/fem/ystar.hpp"
 #include "ccnbd/meshes/ccnbd_mesh.hpp"
 
+#include "fem_test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,27 +19,13 @@ namespace
 {
 std::string workdir(const std::string& name)
 {
-  return (std::filesystem::temp_directory_path() /
-          ("ccnbd-test-ystar-" + std::to_string(::getpid()) + "-" + name))
-      .string();
+  return test::workdir("ystar", name);
 }
-
 Specimen c8()
 {
-  const auto set = read_specimens(CCNBD_SOURCE_DIR "/data/dazhou-ccnbd.csv");
-  for (const auto& s : set.specimens)
-    if (s.name == "C-8")
-      return s;
-  throw std::runtime_error("C-8 missing");
+  return test::dazhou_specimen("C-8");
 }
-
-ParameterSet coarse_mesh()
-{
-  auto m = meshes::ccnbd_mesh_parameters();
-  m.set("mesh.h_front", "1.2e-3");
-  m.set("mesh.h_global", "8e-3");
-  return m;
-}
+using test::coarse_mesh;
 
 bool has_flag(const fem::AlphaPoint& p, const std::string& f)
 {
