@@ -390,34 +390,26 @@ void Simulation::gather_forces()
   for (long i = 0; i < n; ++i)
   {
     Vec3 F = platens_.enabled ? pf_[i] : Vec3{}, M = platens_.enabled ? pm_[i] : Vec3{};
-    for (std::int64_t e = badj_start_[i]; e < badj_start_[i + 1]; ++e)
+    // Adjacency entry = 2 * pair + (1 if i is the pair's second particle): bonds, then contacts.
+    const auto gather = [&](const auto& start, const auto& adj, const auto& out)
     {
-      const PairOut& o = bout_[badj_[e] >> 1];
-      if (badj_[e] & 1)
+      for (std::int64_t e = start[i]; e < start[i + 1]; ++e)
       {
-        F += o.f;
-        M += o.mj;
+        const PairOut& o = out[adj[e] >> 1];
+        if (adj[e] & 1)
+        {
+          F += o.f;
+          M += o.mj;
+        }
+        else
+        {
+          F -= o.f;
+          M += o.mi;
+        }
       }
-      else
-      {
-        F -= o.f;
-        M += o.mi;
-      }
-    }
-    for (std::int64_t e = cadj_start_[i]; e < cadj_start_[i + 1]; ++e)
-    {
-      const PairOut& o = cout_[cadj_[e] >> 1];
-      if (cadj_[e] & 1)
-      {
-        F += o.f;
-        M += o.mj;
-      }
-      else
-      {
-        F -= o.f;
-        M += o.mi;
-      }
-    }
+    };
+    gather(badj_start_, badj_, bout_);
+    gather(cadj_start_, cadj_, cout_);
     p_.force[i]  = F;
     p_.torque[i] = M;
   }
