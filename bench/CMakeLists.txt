@@ -3,6 +3,9 @@
 # dem_run: `ccnbd dem run` without the CLI's FEM dependencies (DEM studies, bench/dem_run.cpp).
 add_executable(dem_run dem_run.cpp)
 target_link_libraries(dem_run PRIVATE ccnbd_dem)
+# gmethod_run: `ccnbd gmethod DIR --E --nu` with the default options, without the FEM build.
+add_executable(gmethod_run gmethod_run.cpp)
+target_link_libraries(gmethod_run PRIVATE ccnbd_compare ccnbd_dem)
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)
   message(STATUS "Google Benchmark not found: bench/ skipped (apt-get install libbenchmark-dev)")

@@ -1,5 +1,7 @@
-// DEM speed benchmark (issue 5): the time loop of a fixed scene (default: the coarse C-8 packing,
-// data/scenes/ccnbd-c8-coarse.toml) for a fixed number of steps from the start of loading, at 1
+// DEM speed benchmark (issue 5): the time loop of a fixed scene (default: the uniform coarse C-8
+// packing, data/scenes/ccnbd-c8-level1.toml: 1.20-1.34 mm, kerf 2.8 mm, the packing the report's
+// ccnbd-c8-coarse.toml had before it took fine particles in the ligament band, so that speeds
+// stay comparable with the earlier measurements) for a fixed number of steps from the start of loading, at 1
 // and 2 threads side by side. Counters: particle_steps/s (particles x steps per wall second) and
 // bond_updates/s (bonds x steps per wall second), and particle_steps/cpu_s (per second of CPU
 // time of all threads of the process: the figure that survives a shared machine, where the wall
@@ -22,7 +24,7 @@
 
 namespace
 {
-std::string scene_path = CCNBD_SOURCE_DIR "/data/scenes/ccnbd-c8-coarse.toml";
+std::string scene_path = CCNBD_SOURCE_DIR "/data/scenes/ccnbd-c8-level1.toml";
 long        n_steps    = 1000;
 
 double process_cpu_seconds()

@@ -128,6 +128,51 @@ std::vector<std::array<double, 2>> Outline::polygon() const
   return p;
 }
 
+Outline symmetric_outline(const Outline& o)
+{
+  Outline s = o;
+  for (std::size_t k = 0; k < o.z.size(); ++k)
+  {
+    s.front_pos[k] = s.front_neg[k] = 0.5 * (o.front_pos[k] + o.front_neg[k]);
+    s.events_pos[k] = s.events_neg[k] = o.events_pos[k] + o.events_neg[k];
+  }
+  s.outline_area = polygon_area(s.polygon());
+  return s;
+}
+
+Outline critical_front_outline(const Outline& o, const meshes::ChevronGeometry& g)
+{
+  Outline           s = symmetric_outline(o);
+  const std::size_t n = s.z.size();
+  const auto cracked = [&](std::size_t k) {
+    return s.events_pos[k] > 0 && s.front_pos[k] > g.notch_half_length(s.z[k]);
+  };
+  std::size_t best_lo = 0, best_hi = 0; // [lo, hi)
+  long        best_events = -1;
+  for (std::size_t k = 0; k < n;)
+  {
+    if (!cracked(k))
+    {
+      ++k;
+      continue;
+    }
+    std::size_t e = k;
+    long        events = 0;
+    for (; e < n && cracked(e); ++e)
+      events += s.events_pos[e];
+    if (e - k > best_hi - best_lo || (e - k == best_hi - best_lo && events > best_events))
+    {
+      best_lo = k, best_hi = e, best_events = events;
+    }
+    k = e;
+  }
+  for (std::size_t k = 0; k < n; ++k)
+    if (k < best_lo || k >= best_hi)
+      s.front_pos[k] = s.front_neg[k] = g.notch_half_length(s.z[k]);
+  s.outline_area = polygon_area(s.polygon());
+  return s;
+}
+
 std::vector<std::array<double, 2>> front_polyline(const Outline&                 o,
                                                   const meshes::ChevronGeometry& g,
                                                   int                            side)
@@ -194,6 +239,38 @@ double convex_hull_area(std::vector<std::array<double, 2>> p)
   }
   h.resize(k - 1);
   return polygon_area(h);
+}
+
+// The groups' G combined (docs/gmethod.md, "Regression"): the paper takes the plain mean of
+// Table 3's groups, whose slopes are equally good there. A narrow window of a noisy DEM run can
+// give a slope many times the others with a large standard error (coarse C-8: 5169 J/m^2,
+// R^2 0.80, against 89-115 J/m^2 in the six wider groups), so G is the mean weighted by
+// 1/se^2 (inverse variance), which equals the plain mean when the groups are equally precise.
+// A group with se = 0 (an exact fit) makes the weights meaningless: then the plain mean is used.
+// G_sd stays the plain spread of the groups' slopes; G_unweighted the plain mean.
+void combine_group_slopes(GMethodResult& r)
+{
+  const std::size_t n = r.groups.size();
+  double            plain = 0, wsum = 0, wg = 0;
+  bool              exact = false;
+  for (const auto& g : r.groups)
+  {
+    plain += g.fit.slope / n;
+    const double se = g.fit.slope_se;
+    if (!(se > 1e-12 * std::abs(g.fit.slope)))
+      exact = true;
+    else
+    {
+      wsum += 1 / (se * se);
+      wg += g.fit.slope / (se * se);
+    }
+  }
+  r.G_unweighted = plain;
+  r.G_mean       = exact || !(wsum > 0) ? plain : wg / wsum;
+  double ss      = 0;
+  for (const auto& g : r.groups)
+    ss += (g.fit.slope - plain) * (g.fit.slope - plain);
+  r.G_sd = n > 1 ? std::sqrt(ss / (n - 1)) : 0.0;
 }
 
 // Sect. 4.3 and Table 3: G is the slope of the accumulated fracture energy E_s (Eq. 8) against
@@ -268,14 +345,7 @@ GMethodResult regress_energy_area(const std::vector<EnergySample>& s,
     r.groups.push_back(grp);
   }
   if (!Gs.empty())
-  {
-    for (double g : Gs)
-      r.G_mean += g / Gs.size();
-    double ss = 0;
-    for (double g : Gs)
-      ss += (g - r.G_mean) * (g - r.G_mean);
-    r.G_sd = Gs.size() > 1 ? std::sqrt(ss / (Gs.size() - 1)) : 0.0;
-  }
+    combine_group_slopes(r);
   return r;
 }
 double clean_cut_fracture_energy(double phi, double Z, double lambda, double r, double sigma,

@@ -84,6 +84,23 @@ std::vector<EnergySample> read_energy_samples(const std::string& path,
   return s;
 }
 
+// The inverse of ChevronGeometry::ligament_area by bisection (the same as fem's
+// straight_length_for_area, which compare/ cannot call: fem/ is not a dependency of compare/).
+double equivalent_straight_front(const meshes::ChevronGeometry& g, double A)
+{
+  if (!(A > 0))
+    return g.a0;
+  if (A >= g.ligament_area(g.a1))
+    return g.a1 + (A - g.ligament_area(g.a1)) / g.B;
+  double lo = g.a0, hi = g.a1;
+  for (int i = 0; i < 100; ++i)
+  {
+    const double m = 0.5 * (lo + hi);
+    (g.ligament_area(m) < A ? lo : hi) = m;
+  }
+  return 0.5 * (lo + hi);
+}
+
 // Sect. 3-4.3: the area follows the AE outline at every energy sample; G is the slope of E_s
 // against that area around the peak (Table 3); K_IC by Eq. 3.
 GMethodReport run_gmethod(std::vector<AeEvent>           events,
@@ -174,6 +191,17 @@ GMethodReport run_gmethod(std::vector<AeEvent>           events,
         break;
       }
     r.stages.push_back(post);
+    const long peak_step = samples[peak].step;
+    r.events_to_peak     = static_cast<std::size_t>(
+      std::count_if(events.begin(), events.end(),
+                    [&](const AeEvent& e) { return e.step <= peak_step; }));
+    r.peak_alpha_equivalent =
+      equivalent_straight_front(g, 0.5 * samples[peak].area) / g.R;
+    if (r.events_to_peak < static_cast<std::size_t>(opt.min_events))
+      r.warnings.push_back("too few AE events up to the peak: " +
+                           std::to_string(r.events_to_peak) + " (fewer than " +
+                           std::to_string(opt.min_events) +
+                           "); the critical front at the peak is unreliable");
     for (auto& st : r.stages)
       if (st.sample >= 0)
         st.outline = outlines[st.sample];
@@ -224,12 +252,21 @@ nlohmann::json to_json(const GMethodReport& r, const GMethodOptions& o)
                       {"residual_variance_J2", g.fit.variance}});
   j["G_J_per_m2"]                = r.regression.G_mean;
   j["G_sd_over_groups_J_per_m2"] = r.regression.G_sd;
+  j["G_unweighted_mean_J_per_m2"] = r.regression.G_unweighted;
+  j["G_combination"] = "inverse-variance (1/se^2) weighted mean of the groups' slopes";
   j["kic_plane_strain_Pa_sqrt_m"] = r.kic_plane_strain;
   j["kic_plane_stress_Pa_sqrt_m"] = r.kic_plane_stress;
   if (!r.samples.empty())
   {
     const auto& pk             = r.samples[r.regression.peak_index];
-    j["peak"] = {{"step", pk.step}, {"force_N", pk.force}, {"area_m2", pk.area}};
+    j["peak"] = {{"step", pk.step},
+                 {"force_N", pk.force},
+                 {"area_m2", pk.area},
+                 {"events_up_to_peak", r.events_to_peak},
+                 {"alpha_equivalent", r.peak_alpha_equivalent},
+                 {"alpha_equivalent_rule",
+                  "a/R of the straight front whose one-side ligament area is half the fracture "
+                  "area at the peak, area_m2 (a0/R: nothing cracked)"}};
   }
   auto& st = j["stages"];
   st       = nlohmann::json::array();
@@ -274,13 +311,15 @@ void write_gmethod_outputs(const GMethodReport&           r,
            << g.notch_half_length(s.outline.z[k]) << "," << s.outline.events_pos[k] << ","
            << s.outline.events_neg[k] << "\n";
   });
-  // The critical front (at peak, +x side) as a polyline in the crack plane.
+  // The critical front at the peak as a polyline in the crack plane: the mean of the two sides'
+  // fronts per slice (symmetric_outline), as the FEM models equal cracks on both sides, over the
+  // longest run of adjacent cracked slices (critical_front_outline).
   for (const auto& s : r.stages)
     if (s.name == "peak" && s.sample >= 0)
       write_file_atomic(dir + "/critical_front.csv", [&](std::ostream& os) {
-        os << "# critical front at peak force (G-method outline, +x side), crack plane y = 0,\n"
-              "# from notch edge to notch edge\nx_m,z_m\n";
-        for (const auto& p : front_polyline(s.outline, g, +1))
+        os << "# critical front at peak force (G-method outline, mean of the +x and -x sides' "
+              "fronts per slice, longest run of adjacent cracked slices),\n# crack plane y = 0, from notch edge to notch edge\nx_m,z_m\n";
+        for (const auto& p : front_polyline(critical_front_outline(s.outline, g), g, +1))
           os << p[0] << "," << p[1] << "\n";
       });
   // Fig. 6: the outlines, in mm, over the notch.

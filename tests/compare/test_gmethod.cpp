@@ -96,6 +96,60 @@ TEST(GMethodOutline, TooFewEventsMeanNoCrack)
   EXPECT_NEAR(o.front_pos[6], geo.notch_half_length(o.z[6]), 1e-15);
 }
 
+TEST(GMethodOutline, SymmetricOutlineFoldsAOneSidedCrack)
+{
+  // A straight front at 0.5 R on the -x side only (as the DEM's cracks often grow at the peak):
+  // the +x front is empty, the symmetric outline puts the mean of the two sides on both, and its
+  // polyline carries the crack on the +x side for the FEM.
+  const Front f = [](double) { return 0.5 * geo.R; };
+  auto        ev = cloud(f, 3000, 0.0, 0.0, 3);
+  for (auto& e : ev)
+    e.x = -std::abs(e.x);
+  const auto o = detect_outline(ev, geo, OutlineRule{});
+  EXPECT_TRUE(front_polyline(o, geo, +1).empty());
+  const auto s = symmetric_outline(o);
+  for (std::size_t k = 0; k < o.z.size(); ++k)
+  {
+    EXPECT_DOUBLE_EQ(s.front_pos[k], 0.5 * (o.front_pos[k] + o.front_neg[k]));
+    EXPECT_DOUBLE_EQ(s.front_neg[k], s.front_pos[k]);
+    EXPECT_EQ(s.events_pos[k], o.events_pos[k] + o.events_neg[k]);
+  }
+  const auto p = front_polyline(s, geo, +1);
+  ASSERT_FALSE(p.empty());
+  for (const auto& q : p) // between the notch edge at z and the one-sided front
+    EXPECT_LE(q[0], 0.5 * geo.R + 1e-12);
+  // Both sides cracked alike: folding changes nothing.
+  const auto both = detect_outline(cloud(f, 3000, 0.0, 0.0, 4), geo, OutlineRule{});
+  const auto fold = symmetric_outline(both);
+  for (std::size_t k = 0; k < both.z.size(); ++k)
+    EXPECT_NEAR(fold.front_pos[k], both.front_pos[k], 0.03 * geo.R) << k;
+}
+
+TEST(GMethodOutline, CriticalFrontKeepsTheLongestRunOfCrackedSlices)
+{
+  // A front at 0.5 R over the middle slices, plus an isolated cracked face slice (damage near a
+  // face, as in the coarse C-12 and C-35 runs) behind an uncracked one: the face slice is reset
+  // to the notch edge, the run in the middle is kept as it is.
+  const Front f  = [](double) { return 0.5 * geo.R; };
+  auto        o  = detect_outline(cloud(f, 3000, 0.0, 0.0, 5), geo, OutlineRule{});
+  const auto  n  = o.z.size();
+  const auto  lo = [&](std::size_t k) { return geo.notch_half_length(o.z[k]); };
+  std::size_t first = n, last = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    if (o.front_pos[k] > lo(k))
+      first = std::min(first, k), last = std::max(last, k);
+  ASSERT_LT(last + 2, n); // room for an uncracked slice and the isolated one at the face side
+  const std::size_t iso = last + 2;
+  o.front_pos[iso] = o.front_neg[iso] = 0.84 * geo.R;
+  o.events_pos[iso] = o.events_neg[iso] = 5;
+  const auto c = critical_front_outline(o, geo);
+  EXPECT_DOUBLE_EQ(c.front_pos[iso], lo(iso));
+  for (std::size_t k = first; k <= last; ++k)
+    EXPECT_DOUBLE_EQ(c.front_pos[k], 0.5 * (o.front_pos[k] + o.front_neg[k])) << k;
+  for (const auto& q : front_polyline(c, geo, +1))
+    EXPECT_LT(q[0], 0.6 * geo.R);
+}
+
 TEST(GMethodOutline, PolygonAreaAndHull)
 {
   const std::vector<std::array<double, 2>> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};

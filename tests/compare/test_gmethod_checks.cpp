@@ -91,6 +91,8 @@ TEST(GMethodChecks, WarnsOnAWindowPastTheDataAndTooFewEvents)
   o.E  = 3.66e9;
   o.nu = 0.28;
   EXPECT_TRUE(has(run_gmethod(ev, s, geo, o).warnings, "too few AE events: 10"));
+  // The peak is the last sample here, so all 10 events lie up to it.
+  EXPECT_TRUE(has(run_gmethod(ev, s, geo, o).warnings, "too few AE events up to the peak: 10"));
 }
 
 TEST(GMethodChecks, WarnsWhenTheOutlineAreaFalls)
@@ -128,4 +130,34 @@ TEST(GMethodChecks, WarnsWhenTheOutlineAreaFalls)
   EXPECT_TRUE(has(r.warnings, "the outline area fell"));
   // The area used is the running maximum: it never falls.
   EXPECT_GE(r.samples[2].area, r.samples[1].area);
+}
+
+// The groups' slopes are combined by inverse variance: a narrow, noisy window (large se) does
+// not set G, equally precise groups give the plain mean, an exact fit falls back to it.
+TEST(GMethodChecks, GroupSlopesCombinedByInverseVariance)
+{
+  using namespace ccnbd::compare;
+  auto group = [](double slope, double se)
+  {
+    RegressionGroup g;
+    g.fit.slope    = slope;
+    g.fit.slope_se = se;
+    return g;
+  };
+  GMethodResult r;
+  r.groups = {group(5169, 2000), group(100, 5), group(110, 5)};
+  combine_group_slopes(r);
+  const double w1 = 1 / (2000.0 * 2000.0), w2 = 1 / 25.0;
+  EXPECT_NEAR(r.G_mean, (5169 * w1 + 100 * w2 + 110 * w2) / (w1 + 2 * w2), 1e-9);
+  EXPECT_LT(r.G_mean, 106.0);
+  EXPECT_NEAR(r.G_unweighted, (5169 + 100 + 110) / 3.0, 1e-9);
+  EXPECT_NEAR(r.G_sd, std::sqrt(((5169 - 1793.0) * (5169 - 1793.0) + (100 - 1793.0) * (100 - 1793.0) +
+                                 (110 - 1793.0) * (110 - 1793.0)) / 2.0),
+              1e-9);
+  r.groups = {group(90, 3), group(96, 3)};
+  combine_group_slopes(r);
+  EXPECT_NEAR(r.G_mean, 93.0, 1e-12);
+  r.groups = {group(90, 0), group(96, 3)};
+  combine_group_slopes(r);
+  EXPECT_NEAR(r.G_mean, 93.0, 1e-12);
 }

@@ -89,6 +89,28 @@ TEST(GMethodRun, RecoversTheFractureEnergyOfASyntheticRun)
     EXPECT_GE(r.stages[k].outline.cracked_area, r.stages[k - 1].outline.cracked_area);
 }
 
+TEST(GMethodRun, EquivalentStraightFrontAndEventsAtThePeak)
+{
+  // The inverse of the one-side ligament area, before and past a1 (1e-9 R: the bisection).
+  for (double a : {geo.a0 + 1e-4, 0.4 * geo.R, 0.53 * geo.R, geo.a1, 0.8 * geo.R})
+    EXPECT_NEAR(equivalent_straight_front(geo, geo.ligament_area(a)), a, 1e-9 * geo.R) << a;
+  EXPECT_DOUBLE_EQ(equivalent_straight_front(geo, 0.0), geo.a0);
+  // The synthetic front is straight, at x_f = a0 + (0.75 R - a0)/2 at the peak (sample 200):
+  // alpha_eq from the AE outline's area within 2 % of x_f/R (the outline's area error, 2 %,
+  // moves a by less near alpha_m, where the ligament widens).
+  auto       run = synthetic_run(93.0, 11);
+  const auto r   = run_gmethod(run.events, run.samples, geo, options());
+  const double xf = geo.a0 + (0.75 * geo.R - geo.a0) * 0.5;
+  EXPECT_NEAR(r.peak_alpha_equivalent, xf / geo.R, 0.02 * xf / geo.R);
+  std::size_t upto = 0;
+  for (const auto& e : run.events)
+    upto += e.step <= 100L * 200;
+  EXPECT_EQ(r.events_to_peak, upto);
+  const auto j = to_json(r, options());
+  EXPECT_EQ(j["peak"]["events_up_to_peak"].get<std::size_t>(), upto);
+  EXPECT_DOUBLE_EQ(j["peak"]["alpha_equivalent"].get<double>(), r.peak_alpha_equivalent);
+}
+
 TEST(GMethodRun, WritesItsOutputsAndReadsThemBack)
 {
   namespace fs = std::filesystem;

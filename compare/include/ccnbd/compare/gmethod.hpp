@@ -65,6 +65,20 @@ std::vector<std::array<double, 2>> front_polyline(const Outline&                
                                                   const meshes::ChevronGeometry& g,
                                                   int                            side);
 
+/// The two sides folded into one symmetric outline (what a symmetric FEM model of the disc,
+/// with equal cracks on both sides, can take): per slice, front_pos = front_neg = the mean of the
+/// two sides' fronts (a side with no crack there counts with its notch edge), events = their sum.
+/// The DEM's cracks grow unevenly on the two sides; the +x side alone can be empty at the peak
+/// while the -x side is well cracked.
+Outline symmetric_outline(const Outline& o);
+
+/// The critical front of the FEM: symmetric_outline(o) reduced to its longest run of adjacent
+/// cracked slices (front past the notch edge; the run with more events on a tie). A crack front
+/// is one connected curve; a cracked slice cut off from it by an uncracked one is damage near a
+/// face or a platen (seen at the face slice of the coarse C-12 and C-35 runs, x_f = 31 mm), and
+/// is reset to the notch edge here.
+Outline critical_front_outline(const Outline& o, const meshes::ChevronGeometry& g);
+
 /// Outline of the events (all of them: filter by step before calling).
 Outline detect_outline(const std::vector<AeEvent>&     events,
                        const meshes::ChevronGeometry& geometry,
@@ -94,9 +108,15 @@ struct GMethodResult
 {
   std::vector<RegressionGroup> groups;
   int                          peak_index = 0;
-  double                       G_mean = 0, G_sd = 0; ///< over the groups [J/m^2]
+  /// G over the groups [J/m^2]: the inverse-variance (1/se^2) weighted mean of the groups'
+  /// slopes (the plain mean when a group fits exactly), their plain mean, and their plain spread
+  double                       G_mean = 0, G_unweighted = 0, G_sd = 0;
   std::vector<std::string>     warnings;             ///< where the method failed or is doubtful
 };
+
+/// Sets G_mean (inverse-variance weighted mean of the groups' slopes; the plain mean when a
+/// group's slope has no standard error), G_unweighted and G_sd (plain) from `r.groups`.
+void combine_group_slopes(GMethodResult& r);
 
 /// Table 3: `n_groups` windows symmetric about the peak force, half-widths growing linearly from
 /// `min_half_width` samples to `max_fraction` of the samples on the shorter side of the peak;

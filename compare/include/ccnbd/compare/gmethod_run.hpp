@@ -50,8 +50,18 @@ struct GMethodReport
   std::vector<Stage>        stages;
   double                    kic_plane_strain = 0, kic_plane_stress = 0; ///< [Pa*m^0.5]
   std::size_t               n_events = 0;
+  std::size_t               events_to_peak = 0; ///< AE events up to the peak force's sample
+  /// a/R of the straight front whose ligament area (one side) is half the cracked area at the
+  /// peak (peak_alpha_equivalent); a0/R when nothing cracked
+  double                    peak_alpha_equivalent = 0;
   std::vector<std::string>  warnings;
 };
+
+/// Equivalent straight front: the crack length a in [a0, inf) whose cracked ligament area on
+/// one side of the centre, ChevronGeometry::ligament_area(a), equals `area_one_side` (bisection
+/// on the monotonic ligament area; past a1 the front spans the thickness and grows by B per
+/// unit a). Used to say how far the DEM's critical front is past the chevron tip.
+double equivalent_straight_front(const meshes::ChevronGeometry& g, double area_one_side);
 
 GMethodReport run_gmethod(std::vector<AeEvent>           events,
                           std::vector<EnergySample>      samples,
