@@ -123,6 +123,14 @@ FrontEvaluation evaluate_front(const meshes::MeshInfo& info,
   if (info.fronts.empty() || info.fronts[0].size() < 2)
     throw InputError("front evaluation: mesh " + info.msh_path + " has no front polyline");
   ElasticModel model(info.msh_path, degree, 0);
+  // The 1/8 model has u_z = 0 on z = 0; the 1/4 model (full thickness) has no support along z,
+  // so its stiffness matrix is singular (rigid translation in z). CG with ML mostly copes with
+  // that consistent singular system, but on the C-35 DEM front (report 2026-12-14) it ran 4000
+  // (then 500) iterations without converging and gave negative J. One u_z pin on the symmetry
+  // plane x = 0 removes the mode; the load has no z resultant, so the pin carries no force and
+  // J is unchanged (test CurvedFront.QuarterModelPinRemovesTheZTranslation).
+  if (info.model != meshes::Model::eighth)
+    model.add_point_constraint({{0.0, 0.5 * info.R, 0.0}, 2});
   e.stats = model.solve(mat, load, so);
   double L = 0;
   for (std::size_t i = 0; i + 1 < info.fronts[0].size(); ++i)
@@ -435,6 +443,14 @@ CurvedFrontResult curved_front_ystar(const CurvedFrontSetup&    c,
     r.flags.push_back("rings_disagree");
   if (!r.eval.stats.converged)
     r.flags.push_back("solver_not_converged");
+  // J = (K_I^2 + K_II^2)/E' + K_III^2/(2 mu) >= 0 for any linear elastic crack: a negative J
+  // is a solve or a domain that cannot be trusted (the unpinned C-35 DEM front gave 9 of 22)
+  int n_negative = 0;
+  for (const auto& q : pts)
+    n_negative += q.J_avg < 0 ? 1 : 0;
+  if (n_negative > 0)
+    r.flags.push_back("negative_J: " + std::to_string(n_negative) + " of " +
+                      std::to_string(pts.size()) + " front points");
   for (const auto& f : r.flags)
     log::warning("front " + name + ": " + f);
   r.wall_s = seconds_since(t0);

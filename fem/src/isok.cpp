@@ -151,30 +151,50 @@ shift_to_area(const IsoKProblem& p, const std::vector<Point2>& nodes, double A, 
     return f;
   };
   const auto area_at = [&](double s) { return p.area(moved(s)); };
-  double     lo = 0, hi = 0;
-  const double a0 = area_at(0);
-  if (a0 < A)
+  // area at a trial shift of the bracket search; false where the constraint cannot put the
+  // shifted front's end back on its boundary (GeometryError: e.g. the CCNBD's end segment that
+  // would reach the disc face before the saw-cut edge). The search then backs off towards the
+  // last shift that worked instead of stopping (it used to stop the 6-area family at alpha 0.62).
+  const auto try_area = [&](double s, double& a)
   {
-    hi = h;
-    while (area_at(hi) < A)
+    try
     {
-      lo = hi;
-      hi *= 2;
-      if (hi > 1e3 * h)
-        throw InputError("iso-K: cannot reach the crack area " + num(A * 1e6) + " mm^2");
+      a = area_at(s);
+      return true;
     }
-  }
-  else
+    catch (const GeometryError&)
+    {
+      return false;
+    }
+  };
+  const auto unreachable = [&](double s_last, const char* why)
   {
-    lo = -h;
-    while (area_at(lo) > A)
+    return InputError("iso-K: cannot reach the crack area " + num(A * 1e6) + " mm^2 by shifting the front (" +
+                      why + "; last shift that worked " + num(s_last * 1e3) + " mm, area there " +
+                      num(s_last == 0 ? area_at(0) * 1e6 : area_at(s_last) * 1e6) + " mm^2)");
+  };
+  // bracket [lo, hi] with area(lo) < A <= area(hi): trial shifts double from h (as before); a
+  // trial that fails is halved towards the last good one
+  const double a0  = area_at(0);
+  const double sgn = a0 < A ? 1.0 : -1.0;
+  double       good = 0, trial = sgn * h, a = a0;
+  for (;;)
+  {
+    if (!try_area(trial, a))
     {
-      hi = lo;
-      lo *= 2;
-      if (lo < -1e3 * h)
-        throw InputError("iso-K: cannot reach the crack area " + num(A * 1e6) + " mm^2");
+      trial = 0.5 * (good + trial);
+      if (std::abs(trial - good) < 1e-6 * h)
+        throw unreachable(good, "the constraint fails beyond it");
+      continue;
     }
+    if ((sgn > 0) == (a >= A))
+      break;
+    good  = trial;
+    trial = 2 * trial;
+    if (std::abs(trial) > 1e3 * h)
+      throw unreachable(good, "more than 1000 start steps");
   }
+  double lo = sgn > 0 ? good : trial, hi = sgn > 0 ? trial : good;
   for (int k = 0; k < 60; ++k)
   {
     const double m = 0.5 * (lo + hi);
@@ -340,14 +360,34 @@ IsoKProblem ccnbd_isok_problem(const CurvedFrontSetup& c, std::shared_ptr<Curved
   return p;
 }
 
+// The start front at a new crack area, re-parameterised on the new ligament: the previous
+// front's shape relative to its end on the saw-cut edge, scaled by k = zb(a_new)/zb(a_prev)
+// (zb the ligament half-width of the straight front, a_prev that of the previous front's area),
+// hung from the new saw-cut edge at z = k z_end. Its end lies on the edge by construction and
+// its area is within a few % of the target (C-8, the 0.58 iso-K front scaled to 0.42..0.64:
+// 0.96..1.13 of it), so the shift that follows is a fraction of a mm. The first version scaled
+// about the node at z = 0 (x - x(0), z times zb_new/z_end): at 0.62 that start lagged the area
+// by 22 % and its end segment, shifted forward by 1.6 mm in the bracket search, passed the
+// disc face before reaching the saw-cut edge (the 6-area family stopped there).
 std::vector<Point2>
 scaled_front_start(const meshes::ChevronGeometry& g, const std::vector<Point2>& prev, double alpha)
 {
-  const double        a = alpha * g.R, zb = g.ligament_half_width(a);
-  const double        k = zb / prev.back()[1];
+  if (prev.size() < 2)
+    throw InputError("iso-K: the previous front has " + std::to_string(prev.size()) +
+                     " nodes (at least 2 needed)");
+  const double a      = alpha * g.R;
+  const double A_prev = cracked_ligament_area(g, meshes::Model::eighth, meshes::ClippedFront{prev});
+  const double a_prev = straight_length_for_area(g, A_prev);
+  const double zb_old = g.ligament_half_width(std::min(a_prev, g.a1));
+  const double k      = zb_old > 0 ? g.ligament_half_width(a) / zb_old : 1.0;
+  const Point2 e      = prev.back();
+  // the new end: on the saw-cut edge at z = k z_end (kept inside the faces)
+  const double z_end = std::min(k * e[1], 0.5 * g.B);
+  const double x_end = g.notch_half_length(z_end);
   std::vector<Point2> f;
   for (const auto& q : prev)
-    f.push_back({a + k * (q[0] - prev.front()[0]), k * q[1]});
+    f.push_back({x_end + k * (q[0] - e[0]), k * (q[1] - e[1]) + z_end});
+  f.front()[1] = 0;
   return f;
 }
 

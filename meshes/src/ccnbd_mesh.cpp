@@ -31,6 +31,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <set>
 #include <sstream>
 #include <unistd.h>
@@ -168,6 +169,18 @@ ParameterSet ccnbd_mesh_parameters()
                  Range{0, 1e308, true, true},
                  "m",
                  "full width of the saw slot; 0 = zero-thickness notch (part of the crack face)");
+  p.declare_real("mesh.h_front_end",
+                 0,
+                 Range{0, 1e308, true, true},
+                 "m",
+                 "element size at the ends of the front, where it meets the saw-cut edge or a disc "
+                 "face (the corner whose mesh moves J there by +-5 %), up to mesh.front_end_radius "
+                 "from them; 0 = off (the STCA default), else (0, h_front]");
+  p.declare_real("mesh.front_end_radius",
+                 1e-3,
+                 Range::positive(),
+                 "m",
+                 "radius of the h_front_end region around each front end (0, R/4]");
   p.declare_text("mesh.algorithm_3d",
                  "delaunay",
                  {"delaunay", "hxt"},
@@ -188,6 +201,8 @@ CcnbdMeshRequest mesh_request(const ParameterSet& p, const ChevronGeometry& g)
   r.grading_distance = p.real("mesh.grading_over_R") * g.R;
   r.load_half_width  = p.real("mesh.load_half_width");
   r.kerf_width       = p.real("mesh.kerf_width");
+  r.h_front_end      = p.real("mesh.h_front_end");
+  r.front_end_radius = p.real("mesh.front_end_radius");
   r.algorithm_3d     = p.text("mesh.algorithm_3d");
   return r;
 }
@@ -226,6 +241,15 @@ CheckedCrack check_request(const CcnbdMeshRequest& r)
                         " is out of range: the slot must be narrower than the notch is long at "
                         "mid-thickness (valid range [0, a0 = " +
                         mm(g.a0) + "))");
+  require(r.h_front_end == 0 || (r.h_front_end > 0 && r.h_front_end <= r.h_front),
+          "h_front_end",
+          r.h_front_end,
+          "0 (off) or (0, h_front = " + mm(r.h_front) + "]");
+  if (r.h_front_end > 0)
+    require(r.front_end_radius > 0 && r.front_end_radius <= 0.25 * g.R,
+            "front_end_radius",
+            r.front_end_radius,
+            "(0, R/4 = " + mm(0.25 * g.R) + "]");
   if (r.algorithm_3d != "delaunay" && r.algorithm_3d != "hxt")
     throw InputError("mesh: algorithm_3d = '" + r.algorithm_3d +
                      "' is not one of the valid choices (delaunay, hxt)");
@@ -440,7 +464,42 @@ MeshInfo generate_ccnbd_mesh(const CcnbdMeshRequest& r)
     field::setNumber(2, "SizeMax", r.h_global);
     field::setNumber(2, "DistMin", r.refine_radius);
     field::setNumber(2, "DistMax", r.grading_distance);
-    field::setAsBackgroundMesh(2);
+    // optional: size h_front_end around the ends of the front (a Threshold on the distance to
+    // the end points, combined with the front field by Min); the ends are the points bounding
+    // one front curve only, except those on the symmetry plane z = 0 of the 1/8 model
+    std::vector<double> ends;
+    if (r.h_front_end > 0 && !rim_front)
+    {
+      std::map<int, int> bounding;
+      for (int c : front_curves)
+      {
+        vectorpair pts;
+        gmsh::model::getBoundary({{1, c}}, pts, false, false, false);
+        for (const auto& [d, t] : pts)
+          ++bounding[std::abs(t)];
+      }
+      for (const auto& [t, n] : bounding)
+        if (n == 1 && !(eighth && std::abs(bbox(0, t).z0) < tol))
+          ends.push_back(t);
+    }
+    if (!ends.empty())
+    {
+      field::add("Distance", 3);
+      field::setNumbers(3, "PointsList", ends);
+      field::add("Threshold", 4);
+      field::setNumber(4, "InField", 3);
+      field::setNumber(4, "SizeMin", r.h_front_end);
+      field::setNumber(4, "SizeMax", r.h_global);
+      field::setNumber(4, "DistMin", r.front_end_radius);
+      field::setNumber(4, "DistMax", r.grading_distance);
+      field::add("Min", 5);
+      field::setNumbers(5, "FieldsList", {2, 4});
+      field::setAsBackgroundMesh(5);
+      log::info("mesh: size " + mm(r.h_front_end) + " within " + mm(r.front_end_radius) + " of " +
+                std::to_string(ends.size()) + " front end(s)");
+    }
+    else
+      field::setAsBackgroundMesh(2);
     gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
     gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
     gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);

@@ -233,3 +233,36 @@ TEST(CurvedFront, FrontOutsideTheLigamentIsAClearError)
   EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(workdir("bad")) / "bad.msh"));
 }
 
+
+// The C-35 DEM front of the clean report (tests/meshes/data/front-dem-c35-peak.csv; quarter
+// model, lower end on a face 1.5 mm from the loaded rim) made CG run 500/1500 iterations without
+// converging at the default level, with J < 0 at 9 of 22 points: the 1/4 model had no support
+// along z (a rigid z translation). With the u_z pin of evaluate_front the solve must converge in
+// well-posed numbers of iterations (the 1/8 models take 29-47) on the coarse mesh, and a negative J, were
+// there one, is flagged.
+TEST(CurvedFront, QuarterModelPinRemovesTheZTranslation)
+{
+  const auto s     = test::dazhou_specimen("C-35");
+  const auto setup = fem::curved_front_setup(
+    s, fem::curved_front_parameters(), coarse_mesh(), workdir("c35"));
+  const auto front =
+    meshes::read_front_csv(CCNBD_SOURCE_DIR "/tests/meshes/data/front-dem-c35-peak.csv");
+  const auto r = fem::curved_front_ystar(setup, front, "c35", "front-dem-c35-peak.csv");
+  std::cout << "C-35 DEM front, coarse: " << r.eval.stats.n_dofs << " DoFs, "
+            << r.eval.stats.iterations << " CG iterations, Y*_G " << r.Y_energy << ", flags:";
+  for (const auto& f : r.flags)
+    std::cout << " " << f;
+  std::cout << "\n";
+  EXPECT_EQ(r.model, meshes::Model::quarter);
+  EXPECT_TRUE(r.eval.stats.converged);
+  EXPECT_LT(r.eval.stats.iterations, 200);
+  for (const auto& f : r.flags)
+    EXPECT_NE(f, "solver_not_converged");
+  int n_negative = 0;
+  for (const auto& q : r.eval.points)
+    n_negative += q.J_avg < 0;
+  bool flagged = false;
+  for (const auto& f : r.flags)
+    flagged = flagged || f.rfind("negative_J", 0) == 0;
+  EXPECT_EQ(flagged, n_negative > 0);
+}

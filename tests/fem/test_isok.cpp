@@ -224,3 +224,70 @@ TEST(IsoK, BudgetedMinimumNearTheStcaAlphaM)
             << " (" << r.members[0].front.iterations << ", " << r.members[1].front.iterations << ", "
             << r.members[2].front.iterations << "), " << r.cpu_s << " s CPU\n";
 }
+
+// The start of the next area of the family, geometry only (no mesh, no solve). Reproduces the
+// 6-area family's stop (2026-12-14): the converged alpha 0.58 front of C-8, scaled about its node
+// at z = 0 (the first scaled_front_start) onto alpha 0.62, has an end segment that passes the
+// disc face before the saw-cut edge. The start re-parameterised on the new ligament (scaled
+// about its end on the saw-cut edge) must reach every area of the default family and of the
+// budgeted call from that front: end on the saw-cut edge (1e-9 m), area to 1e-6, a graph x(z).
+TEST(IsoK, StartFrontAtTheNextAreaEndsOnTheSawCutEdge)
+{
+  const auto s     = test::dazhou_specimen("C-8");
+  const auto setup = fem::curved_front_setup(
+    s, fem::isok_parameters(), test::coarse_mesh(), test::workdir("isok", "start"));
+  const auto& g    = setup.geometry;
+  const auto  prob = fem::ccnbd_isok_problem(setup, std::make_shared<fem::CurvedFrontResult>());
+  const auto  prev =
+    meshes::read_front_csv(CCNBD_SOURCE_DIR "/tests/meshes/data/front-isok-c8-alpha0.58.csv");
+  ASSERT_EQ(prev.size(), 9u);
+  {
+    // the old start at 0.62: x - x(0) and z scaled by zb_new/z_end, put at x(0) = a
+    const double a = 0.62 * g.R, k = g.ligament_half_width(a) / prev.back()[1];
+    std::vector<fem::Point2> old;
+    for (const auto& q : prev)
+      old.push_back({a + k * (q[0] - prev.front()[0]), k * q[1]});
+    try
+    {
+      prob.constrain(old);
+      ADD_FAILURE() << "the old start at 0.62 was expected to miss the saw-cut edge";
+    }
+    catch (const GeometryError& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("does not reach the saw-cut edge"), std::string::npos);
+    }
+  }
+  for (double alpha : {0.42, 0.46, 0.47, 0.50, 0.54, 0.59, 0.62, 0.64})
+  {
+    const double A     = g.ligament_area(alpha * g.R);
+    auto         start = fem::resample_nodes(fem::scaled_front_start(g, prev, alpha), 9);
+    prob.constrain(start);
+    const double A0 = prob.area(start);
+    const auto   f  = fem::shift_to_area(prob, start, A, 0.01 * g.ligament_half_width(alpha * g.R));
+    SCOPED_TRACE("alpha " + std::to_string(alpha));
+    EXPECT_NEAR(A0 / A, 1.0, 0.15); // the start is already close to the area
+    EXPECT_NEAR(prob.area(f) / A, 1.0, 1e-6);
+    EXPECT_EQ(f.front()[1], 0.0);
+    EXPECT_NEAR(f.back()[0], g.notch_half_length(f.back()[1]), 1e-9); // on the saw-cut edge
+    EXPECT_LT(f.back()[1], 0.5 * g.B);
+    for (std::size_t i = 0; i + 1 < f.size(); ++i)
+    {
+      EXPECT_GT(f[i + 1][1], f[i][1]);        // a graph x(z)
+      EXPECT_GE(f[i + 1][0], f[i][0] - 1e-12); // the shape kept: x rises towards the edge
+    }
+  }
+  // an area the shifted front cannot reach before its end leaves the saw-cut edge at the disc
+  // face is a clear error, not a silent wrong front
+  auto far = fem::resample_nodes(fem::scaled_front_start(g, prev, 0.62), 9);
+  prob.constrain(far);
+  try
+  {
+    fem::shift_to_area(prob, far, 1.8 * g.ligament_area(0.62 * g.R), 1e-4);
+    ADD_FAILURE() << "expected an InputError for an unreachable area";
+  }
+  catch (const InputError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("cannot reach the crack area"), std::string::npos)
+      << e.what();
+  }
+}

@@ -356,3 +356,86 @@ TEST(CcnbdMesh, BadRequestsThrowAndWriteNothing)
   r.geometry = ChevronGeometry{};
   expect_error(r, "chevron geometry is not set");
 }
+
+namespace
+{
+/// Mean edge length of the cells that have a vertex within 1e-7 m of p.
+double mean_edge_at(const std::string& path, const dealii::Point<3>& p, int* n_cells)
+{
+  dealii::Triangulation<3> tria;
+  dealii::GridIn<3>        in;
+  in.attach_triangulation(tria);
+  std::ifstream f(path);
+  in.read_msh(f);
+  double sum = 0;
+  int    n = 0;
+  *n_cells = 0;
+  for (const auto& cell : tria.active_cell_iterators())
+  {
+    bool touches = false;
+    for (unsigned v = 0; v < cell->n_vertices(); ++v)
+      touches = touches || cell->vertex(v).distance(p) < 1e-7;
+    if (!touches)
+      continue;
+    ++*n_cells;
+    for (unsigned l = 0; l < cell->n_lines(); ++l)
+      sum += cell->line(l)->diameter(), ++n;
+  }
+  return n > 0 ? sum / n : 0.0;
+}
+} // namespace
+
+// mesh.h_front_end (default off): size h_front_end within front_end_radius of the front's end
+// on the saw-cut edge (the corner whose mesh moves J there by +-5 %, docs/fem-curved.md). On
+// the coarse mesh (h_front 1 mm) the elements at the end point must shrink below h_front, the
+// end at z = 0 (symmetry plane) must not be refined, and bad values are clear errors.
+TEST(CcnbdMesh, FrontEndSizeFieldRefinesTheCornerOnly)
+{
+  const auto   g = c8();
+  auto         r = coarse(Model::eighth, 0.5, "front_end_off");
+  const double a = r.crack_length, zb = g.ligament_half_width(a);
+  const auto   off = generate_ccnbd_mesh(r);
+  int          n_off = 0, n_on = 0, n_mid_off = 0, n_mid_on = 0;
+  const double h_off     = mean_edge_at(r.msh_path, {a, 0, zb}, &n_off);
+  const double h_mid_off = mean_edge_at(r.msh_path, {a, 0, 0}, &n_mid_off);
+  r.msh_path          = out_dir() + "front_end_on.msh";
+  r.h_front_end       = 0.25 * r.h_front;
+  r.front_end_radius  = 1e-3;
+  const auto on       = generate_ccnbd_mesh(r);
+  const double h_on     = mean_edge_at(r.msh_path, {a, 0, zb}, &n_on);
+  const double h_mid_on = mean_edge_at(r.msh_path, {a, 0, 0}, &n_mid_on);
+  std::cout << "front end: mean edge " << h_off * 1e3 << " -> " << h_on * 1e3 << " mm ("
+            << n_off << " -> " << n_on << " cells), at z = 0 " << h_mid_off * 1e3 << " -> "
+            << h_mid_on * 1e3 << " mm; tets " << off.n_tets << " -> " << on.n_tets << "\n";
+  ASSERT_GT(n_off, 0);
+  ASSERT_GT(n_on, 0);
+  EXPECT_LT(h_on, 0.5 * r.h_front); // refined: the target is h_front / 4
+  EXPECT_LT(h_on, 0.6 * h_off);
+  EXPECT_GT(on.n_tets, off.n_tets);
+  EXPECT_NEAR(on.crack_area, off.crack_area, 0.005 * off.crack_area); // same crack
+  EXPECT_GT(h_mid_on, 0.7 * h_mid_off); // the end on the symmetry plane is left as it was
+
+  const auto expect_error = [](CcnbdMeshRequest q, const std::string& text)
+  {
+    q.msh_path = out_dir() + "bad_end.msh";
+    try
+    {
+      generate_ccnbd_mesh(q);
+      ADD_FAILURE() << "no InputError for " << text;
+    }
+    catch (const ccnbd::InputError& e)
+    {
+      EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+    }
+  };
+  auto q = r;
+  q.h_front_end = 2 * q.h_front;
+  expect_error(q, "h_front_end = 2 mm is out of range (valid range 0 (off) or (0, h_front = 1 mm])");
+  q.h_front_end = -1e-4;
+  expect_error(q, "h_front_end");
+  q = r, q.front_end_radius = 0;
+  expect_error(q, "front_end_radius = 0 mm is out of range");
+  auto p = ccnbd_mesh_parameters();
+  EXPECT_EQ(p.real("mesh.h_front_end"), 0.0); // off by default: STCA meshes unchanged
+  EXPECT_EQ(mesh_request(p, g).h_front_end, 0.0);
+}

@@ -78,7 +78,9 @@ struct IsoKFront
   KProfile                   profile;    ///< K along `nodes`
 };
 
-/// Moves every node along the front normal by s so that area(nodes) = A (bisection on s).
+/// Moves every node along the front normal by s so that area(nodes) = A (bisection on s). A
+/// trial shift whose constraint throws GeometryError is halved towards the last good one; an
+/// area that cannot be reached is an InputError ("cannot reach the crack area").
 std::vector<Point2>
 shift_to_area(const IsoKProblem& p, const std::vector<Point2>& nodes, double A, double s_scale);
 /// The polyline resampled at n nodes equally spaced in arc length (ends kept).
@@ -119,14 +121,17 @@ struct IsoKFamily
 IsoKProblem ccnbd_isok_problem(const CurvedFrontSetup& setup,
                                std::shared_ptr<CurvedFrontResult> last);
 
-/// A 1/8-model front (z = 0 to the saw-cut edge) as the start at another alpha: its shape
-/// x - x(z = 0) scaled with the ligament half-width onto the straight front at alpha (a/R).
+/// A 1/8-model front (z = 0 to the saw-cut edge) as the start at another alpha (a/R),
+/// re-parameterised on the new ligament: its shape relative to its end on the saw-cut edge,
+/// scaled by k = zb(a)/zb(a_prev) (a_prev: the straight front of the same area as `prev`) and
+/// hung from the saw-cut edge at z = k z_end, so its end lies on the edge (isok.cpp).
 std::vector<Point2>
 scaled_front_start(const meshes::ChevronGeometry& g, const std::vector<Point2>& prev, double alpha);
 
 /// The iso-K family at the crack areas of straight fronts at `alphas` (a/R, increasing): the
-/// first starts from the straight front, each next one from the previous iso-K front shifted to
-/// the new area. with_stca: also the straight front of each area (the STCA on the same mesh).
+/// first starts from the straight front, each next one from the previous iso-K front
+/// re-parameterised on the new ligament (scaled_front_start) and shifted to the new area.
+/// with_stca: also the straight front of each area (the STCA on the same mesh).
 IsoKFamily compute_isok_family(const CurvedFrontSetup&    setup,
                                const IsoKOptions&         o,
                                const std::vector<double>& alphas,

@@ -35,6 +35,10 @@ struct CcnbdMeshRequest
   double              refine_radius    = 0;       ///< size h_front up to this distance [m]
   double              grading_distance = 0;       ///< size h_global from this distance on [m]
   double              kerf_width       = 0;       ///< full slot width; 0 = zero-thickness notch [m]
+  /// element size at the ends of the front (where it meets a saw-cut edge or a disc face, not
+  /// the symmetry plane z = 0) up to front_end_radius from them; 0 = off [m]
+  double              h_front_end      = 0;
+  double              front_end_radius = 1e-3;    ///< [m], used when h_front_end > 0
   std::string         algorithm_3d     = "delaunay"; ///< "delaunay" (reproducible) or "hxt"
   std::string         msh_path;                      ///< output; the sidecar goes to <stem>.json
   std::string         command_line;                  ///< recorded in the sidecar's provenance
