@@ -76,7 +76,8 @@ ParameterSet cohesive_parameters()
                     "step halvings before the scheme gives up (reported as a failure)");
   p.declare_real("control.cg_tol", 1e-10, Range::open(0, 1), "1", "CG relative tolerance");
   p.declare_real("control.min_elements_per_zone", 4, Range::positive(), "1",
-                 "warn when l_cz / (largest ligament face in the process zone) is below this");
+                 "warn when l_cz / h is below this, h = (largest ligament face in the process zone) / "
+                 "element degree (node spacing; docs/cohesive.md Sect. 8)");
   p.declare_real("inverse.rel_tol", 2e-3, Range::open(0, 1), "1",
                  "inverse problem: |P_max - P_target| <= rel_tol * P_target");
   p.declare_integer("inverse.max_evaluations", 12, Range::closed(2, 100), "forward runs at most");

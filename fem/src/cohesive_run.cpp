@@ -270,8 +270,12 @@ CohesiveResult CohesiveModel::run(double E, double nu, const CohesiveLaw& law,
     st.cg_iterations     = cg_its;
     st.cuts              = cuts;
     st.h_zone_max        = h_pz;
+    // zone length in node spacings h/p of the face (p = element degree): a P2 face carries a
+    // quadratic opening, and P2 at 2.3 faces per zone gives P_max within 0.05 % of 1.5 mm faces
+    // (docs/cohesive.md Sect. 8)
     if (h_pz > 0)
-      res.min_elements_per_zone = std::min(res.min_elements_per_zone, res.l_cz / h_pz);
+      res.min_elements_per_zone =
+          std::min(res.min_elements_per_zone, res.l_cz * d.setup.degree / h_pz);
     res.steps.push_back(st);
     res.P_global_max = std::max(res.P_global_max, st.P);
     if (!res.peak_passed && st.P > res.P_max)
@@ -407,7 +411,8 @@ CohesiveResult CohesiveModel::run(double E, double nu, const CohesiveLaw& law,
   if (res.min_elements_per_zone < ctl.min_elements_per_zone)
     res.flags.push_back("cohesive zone under-resolved: l_cz/h = " +
                         num(res.min_elements_per_zone) + " < " + num(ctl.min_elements_per_zone) +
-                        " faces (l_cz = " + num(res.l_cz) + " m)");
+                        " node spacings h = face/p, p = " + std::to_string(d.setup.degree) +
+                        " (l_cz = " + num(res.l_cz) + " m)");
   if (res.min_elements_per_zone == std::numeric_limits<double>::max())
     res.min_elements_per_zone = 0;
   // an unstable jump (snap-through) crossed at fixed control: the released energy goes into

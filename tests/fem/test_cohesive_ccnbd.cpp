@@ -119,3 +119,56 @@ TEST(CohesiveCcnbd, InverseProblemRecoversAKnownFractureEnergy)
   const double Ep = cp.real("material.E") / (1 - std::pow(cp.real("material.nu"), 2));
   EXPECT_NEAR(inv.K_IC, std::sqrt(inv.G_c * Ep), 1e-9 * inv.K_IC);
 }
+
+// The zone-resolution flag (docs/cohesive.md Sect. 1, 8): l_cz/h is the smallest ratio over the
+// run of Hillerborg's l_cz = E' G_c/sigma_t^2 to the node spacing h (the largest ligament face in
+// the process zone over the element degree), and the run is flagged below control.min_elements_per_zone (4). On the tiny mesh (h_front 3 mm)
+// at the report's sigma_t = 8 MPa the zone (l_cz 8.7 mm) is under-resolved (measured 2.28); at
+// sigma_t = 4 MPa (l_cz 22 mm, 4x longer) it is resolved (5.7); runs stop 3 % after the peak as
+// the inverse problem's forward runs do.
+TEST(CohesiveCcnbd, ZoneResolutionFlagFollowsLczOverFaceSize)
+{
+  ensure_mpi();
+  const auto s  = test::dazhou_specimen("C-8");
+  const auto mp = test::cohesive_tiny_mesh();
+  const auto run = [&](const std::string& sigma_t, double G_c, const std::string& min_el)
+  {
+    auto cp = coarse_params("opening");
+    cp.set("cohesive.sigma_t", sigma_t);
+    cp.set("control.min_elements_per_zone", min_el);
+    return run_ccnbd_cohesive(s, cp, mp, test::workdir("coh", "res-" + sigma_t + "-" + min_el),
+                              "", G_c, cp.real("inverse.stop_after_peak"))
+        .run;
+  };
+  const auto flagged = [](const CohesiveResult& r)
+  {
+    for (const auto& f : r.flags)
+      if (f.find("cohesive zone under-resolved") != std::string::npos)
+        return true;
+    return false;
+  };
+  const auto coarse = run("8e6", 140, "4");
+  ASSERT_TRUE(coarse.peak_passed) << coarse.failure;
+  const auto   cp0 = coarse_params("opening");
+  const double Ep  = cp0.real("material.E") / (1 - std::pow(cp0.real("material.nu"), 2));
+  EXPECT_NEAR(coarse.l_cz, Ep * 140 / (8e6 * 8e6), 1e-9 * coarse.l_cz);
+  // the recorded ratio is the minimum over the steps of l_cz / h, h the node spacing: the
+  // largest face in the zone over the element degree (P1 here)
+  const double p     = double(cp0.integer("fem.degree"));
+  double       ratio = 1e300;
+  for (const auto& st : coarse.steps)
+    if (st.h_zone_max > 0)
+      ratio = std::min(ratio, coarse.l_cz * p / st.h_zone_max);
+  EXPECT_NEAR(coarse.min_elements_per_zone, ratio, 1e-12 * ratio);
+  EXPECT_LT(coarse.min_elements_per_zone, 4);
+  EXPECT_TRUE(flagged(coarse));
+  // the threshold is the parameter's: the same run at min_elements_per_zone = 2 is not flagged
+  const auto lax = run("8e6", 140, "2");
+  EXPECT_DOUBLE_EQ(lax.min_elements_per_zone, coarse.min_elements_per_zone);
+  EXPECT_FALSE(flagged(lax));
+  // a 4x longer zone on the same mesh (sigma_t 4 MPa, G_c 90 J/m^2): resolved, not flagged
+  const auto fine = run("4e6", 90, "4");
+  ASSERT_TRUE(fine.peak_passed) << fine.failure;
+  EXPECT_GE(fine.min_elements_per_zone, 4);
+  EXPECT_FALSE(flagged(fine));
+}

@@ -102,7 +102,7 @@ struct CohesiveControl
   int    max_cuts          = 6;    ///< step halvings before the scheme gives up
   double cg_tol            = 1e-10;
   int    rebuild_cg_iterations = 200; ///< rebuild the AMG when CG needs more than this
-  double min_elements_per_zone = 3;   ///< warn/flag below this many faces per l_cz
+  double min_elements_per_zone = 3;   ///< warn/flag below this many node spacings per l_cz
 };
 
 /// One quadrature point of the ligament (for CSV output and crack fronts).
@@ -140,7 +140,7 @@ struct CohesiveResult
   std::vector<std::string> flags;  ///< warnings (coarse cohesive zone, cut steps, ...)
   double      l_cz = 0;            ///< E' G_c / sigma_t^2 [m]
   double      h_ligament_max = 0;  ///< largest ligament face diameter [m]
-  double      min_elements_per_zone = 0; ///< l_cz / h_zone_max, worst over the steps
+  double      min_elements_per_zone = 0; ///< l_cz p / h_zone_max (node spacings, p = degree), worst step
   std::size_t n_dofs = 0, n_cells = 0, n_ligament_faces = 0;
   double      wall_s = 0;
 };
