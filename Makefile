@@ -23,7 +23,8 @@ test: build
 # The main job: the comparison report for the Dazhou sandstone specimens (default resolution).
 report: build
 	$(CCNBD) report --specimens data/dazhou-ccnbd.csv --out $(OUT) \
-		--fem-convergence docs/fem-ystar-convergence-C-8.csv
+		--fem-convergence docs/fem-ystar-convergence-C-8.csv \
+		$(if $(wildcard docs/gmethod-study-runs.csv),--dem-resolution docs/gmethod-study-runs.csv)
 	$(CCNBD) geometry --specimens data/dazhou-ccnbd.csv --json $(OUT)/geometry.json
 	$(CCNBD) kic --specimens data/dazhou-ccnbd.csv --json $(OUT)/kic.json
 	$(CCNBD) dem material --material data/materials/dazhou-sandstone-table2.toml --out $(OUT)/dem-material.toml

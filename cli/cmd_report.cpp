@@ -385,7 +385,8 @@ void add_report(CLI::App& app, Common& common)
       ->check(CLI::ExistingFile);
   cmd->add_option("--dem-resolution",
                   opt->dem_resolution,
-                  "DEM resolution study CSV: wall_s and relative_error or kic_Pa_sqrt_m")
+                  "study_runs.csv (or study_levels.csv) of `ccnbd gmethod study` (DEM "
+                  "speed-accuracy chart: K_IC +- SD against wall time per level)")
       ->check(CLI::ExistingFile);
   cmd->add_flag(
       "--no-png", opt->no_png, "no PNG copies of the figures (default: with rsvg-convert)");
@@ -443,6 +444,22 @@ void add_report(CLI::App& app, Common& common)
           throw InputError(ref_path + ": no quantities 'dem_E_ucs' and 'dem_nu_ucs'");
         const auto dem_runs = runs_by_specimen(opt->dem_runs, set, "--dem-run", "summary.json");
         const auto fem_runs = runs_by_specimen(opt->fem_runs, set, "--fem-run", "ystar.json");
+        // The study files of the speed-accuracy charts: a bad one stops here, not after the runs.
+        auto check_study = [](const std::string& file, const char* option, auto figure)
+        {
+          if (file.empty())
+            return;
+          try
+          {
+            (void)figure(file);
+          }
+          catch (const InputError& e)
+          {
+            throw InputError(std::string(option) + ": " + e.what());
+          }
+        };
+        check_study(opt->fem_convergence, "--fem-convergence", compare::fem_convergence_figure);
+        check_study(opt->dem_resolution, "--dem-resolution", compare::dem_resolution_figure);
 
         // The ISRM table's validity range: specimens outside it are flagged, not refused.
         std::map<std::string, compare::ValidityRange> validity;
@@ -519,6 +536,10 @@ void add_report(CLI::App& app, Common& common)
               {"ISRM validity range", fs::absolute(validity["isrm"].path).string()});
         if (std::find(opt->methods.begin(), opt->methods.end(), "g_method") != opt->methods.end())
           report.inputs.push_back({"DEM scene", fs::absolute(opt->dem_scene).string()});
+        if (!opt->fem_convergence.empty())
+          report.inputs.push_back({"FEM convergence study", fs::absolute(opt->fem_convergence).string()});
+        if (!opt->dem_resolution.empty())
+          report.inputs.push_back({"DEM resolution study", fs::absolute(opt->dem_resolution).string()});
         log::info("report: figures");
         report.figures =
             compare::report_figures(report, {opt->fem_convergence, opt->dem_resolution});

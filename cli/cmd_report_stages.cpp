@@ -5,6 +5,7 @@
 #include "report_stages.hpp"
 
 #include "ccnbd/compare/kic.hpp"
+#include "ccnbd/core/csv.hpp"
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/log.hpp"
 #include "ccnbd/core/numbers.hpp"
@@ -24,6 +25,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <sstream>
 
 namespace ccnbd::cli::report_stage
@@ -64,9 +66,9 @@ double seconds_since(std::chrono::steady_clock::time_point t0)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The iso-K family of one specimen at `alphas`, written into `dir` as isok_report.json (what
-// the report reads back), isok.json (the family), front_K.csv and critical_front.csv.
-void compute_isok(const Specimen&            s,
+// The iso-K family of one specimen at `alphas`, written into `dir` as isok.json (the family),
+// front_K.csv and critical_front.csv; returns the summary the report reads back (isok_report.json).
+nlohmann::json compute_isok(const Specimen&            s,
                   const ParameterSet&        fp,
                   const ParameterSet&        mp,
                   const std::vector<double>& alphas,
@@ -125,13 +127,57 @@ void compute_isok(const Specimen&            s,
   write_json_summary(dir + "/isok.json", fem::to_json(fam), "ccnbd report");
   write_file_atomic(dir + "/front_K.csv", fem::front_K_csv({b.result}, setup.scale));
   write_file_atomic(dir + "/critical_front.csv", polyline_csv(front));
-  write_json_summary(dir + "/isok_report.json", j, "ccnbd report");
+  return j;
 }
 
 // Reads a stage's cached summary: status "computed" (flags, numbers) or "failed" (message).
 nlohmann::json read_summary(const std::string& path)
 {
   return nlohmann::json::parse(read_text_file(path, "report stage result"));
+}
+
+// The "compute, or cache the failure" step of the FEM stages: unless `summary` exists, writes
+// `parameters` into `dir`/parameters.toml and runs `compute`, which writes its files into `dir`
+// and returns the summary; a failure is deterministic, so it is kept as {"status": "failed",
+// "message"} and a rerun does not repeat it (bad input, InputError, is rethrown unless
+// `keep_input_errors`). The summary gets the stage's wall time unless it has one. Returns
+// whether the summary was there (cached).
+bool compute_or_cache_failure(const std::string&                    dir,
+                              const std::string&                    summary,
+                              const std::string&                    parameters,
+                              const std::string&                    what,
+                              const std::function<nlohmann::json()>& compute,
+                              bool                                  keep_input_errors = false)
+{
+  if (fs::exists(summary))
+  {
+    log::info("report: " + what + " reused from " + dir);
+    return true;
+  }
+  log::info("report: " + what);
+  fem::ensure_mpi();
+  fs::create_directories(dir);
+  write_file_atomic(dir + "/parameters.toml", parameters);
+  const auto     t0 = std::chrono::steady_clock::now();
+  nlohmann::json j;
+  try
+  {
+    j = compute();
+  }
+  catch (const InputError& e)
+  {
+    if (!keep_input_errors)
+      throw;
+    j = {{"status", "failed"}, {"message", e.what()}};
+  }
+  catch (const std::exception& e)
+  {
+    j = {{"status", "failed"}, {"message", e.what()}};
+  }
+  if (!j.contains("wall_s"))
+    j["wall_s"] = seconds_since(t0);
+  write_json_summary(summary, j, "ccnbd report");
+  return false;
 }
 
 void add_flags(compare::MethodResult& r, const nlohmann::json& j, const std::string& file)
@@ -178,6 +224,13 @@ compare::Method fem_curved_stage(const std::vector<std::string>& sets)
     const std::string front_csv = dem->artifacts.at("critical_front_csv");
     if (!fs::exists(front_csv))
       return compare::MethodResult::not_computed("the G-method left no " + front_csv);
+    // An empty front at the peak (the outline rule found no front across the ligament; the
+    // coarse DEM's C-1 and C-12, 2026-12-14) is nothing to compute Y* on: not computed, with the
+    // reason, so it is listed in the stability table and stays out of the method's mean.
+    if (const auto n = read_csv_table(front_csv).rows.size(); n < 2)
+      return compare::MethodResult::not_computed(
+          "the DEM front at the peak is empty: " + front_csv + " holds " + std::to_string(n) +
+          " point" + (n == 1 ? "" : "s") + " (a front needs at least 2)");
     fem::ensure_mpi();
     ParameterSet fp = fem::curved_front_parameters();
     ParameterSet mp = fem::ystar_mesh_parameters();
@@ -185,29 +238,20 @@ compare::Method fem_curved_stage(const std::vector<std::string>& sets)
     const std::string key =
         fnv1a(fp.to_string() + mp.to_string() + specimen_row(s) +
               read_text_file(front_csv, "DEM critical front") + version_string());
-    const std::string dir = ctx.cache_dir + "/curved-" + s.name + "-" + key;
-    const bool cached = fs::exists(dir + "/front_ystar.json") && fs::exists(dir + "/front_K.csv");
-    const auto t0     = std::chrono::steady_clock::now();
-    if (!cached)
-    {
-      log::info("report: FEM Y* of the DEM critical front of " + s.name);
-      write_file_atomic(dir + "/parameters.toml", fp.to_string() + "\n" + mp.to_string());
-      try
-      {
-        const auto setup = fem::curved_front_setup(s, fp, mp, dir + "/meshes");
-        const auto f =
-            fem::curved_front_ystar(setup, meshes::read_front_csv(front_csv), s.name, front_csv);
-        write_file_atomic(dir + "/front_K.csv", fem::front_K_csv({f}, setup.scale));
-        write_json_summary(dir + "/front_ystar.json", fem::to_json(f), "ccnbd report");
-      }
-      catch (const std::exception& e) // deterministic: kept, so that a rerun does not repeat it
-      {
-        write_file_atomic(dir + "/front_K.csv", "front,point,z_m,K_I_Pa_sqrt_m\n");
-        write_json_summary(dir + "/front_ystar.json",
-                           {{"status", "failed"}, {"message", e.what()}},
-                           "ccnbd report");
-      }
-    }
+    const std::string dir    = ctx.cache_dir + "/curved-" + s.name + "-" + key;
+    const auto        t0     = std::chrono::steady_clock::now();
+    const bool        cached = compute_or_cache_failure(
+        dir, dir + "/front_ystar.json", fp.to_string() + "\n" + mp.to_string(),
+        "FEM Y* of the DEM critical front of " + s.name,
+        [&]
+        {
+          const auto setup = fem::curved_front_setup(s, fp, mp, dir + "/meshes");
+          const auto f =
+              fem::curved_front_ystar(setup, meshes::read_front_csv(front_csv), s.name, front_csv);
+          write_file_atomic(dir + "/front_K.csv", fem::front_K_csv({f}, setup.scale));
+          return fem::to_json(f);
+        },
+        true); // a front the mesher cannot use (InputError) is as deterministic as the rest
     const auto j =
         nlohmann::json::parse(read_text_file(dir + "/front_ystar.json", "curved-front result"));
     if (j.value("status", "") == "failed")
@@ -278,33 +322,11 @@ compare::Method fem_isok_stage(const IsoKLevel& level)
     const std::string     dir     = ctx.cache_dir + "/isok-" + s.name + "-" + key;
     const std::string     summary = dir + "/isok_report.json";
     compare::MethodResult r;
-    r.cached = fs::exists(summary);
-    if (r.cached)
-      log::info("report: iso-K family of " + s.name + " reused from " + dir);
-    else
-    {
-      log::info("report: iso-K family of " + s.name + " at alpha " + num(alphas.front()) + " .. " +
-                num(alphas.back()) + " (" + std::to_string(alphas.size()) + " areas)");
-      fem::ensure_mpi();
-      fs::create_directories(dir);
-      write_file_atomic(dir + "/parameters.toml", fp.to_string() + "\n" + mp.to_string());
-      const auto t0 = std::chrono::steady_clock::now();
-      try
-      {
-        compute_isok(s, fp, mp, alphas, dir);
-      }
-      catch (const InputError&)
-      {
-        throw;
-      }
-      catch (const std::exception& e) // deterministic: kept, so a rerun does not repeat it
-      {
-        write_json_summary(
-            summary,
-            {{"status", "failed"}, {"message", e.what()}, {"wall_s", seconds_since(t0)}},
-            "ccnbd report");
-      }
-    }
+    r.cached = compute_or_cache_failure(
+        dir, summary, fp.to_string() + "\n" + mp.to_string(),
+        "iso-K family of " + s.name + " at alpha " + num(alphas.front()) + " .. " +
+            num(alphas.back()) + " (" + std::to_string(alphas.size()) + " areas)",
+        [&] { return compute_isok(s, fp, mp, alphas, dir); });
     const auto j     = read_summary(summary);
     r.compute_wall_s = j.value("wall_s", 0.0);
     artifact_if(r, "parameters", dir + "/parameters.toml");
@@ -335,12 +357,14 @@ compare::Method cohesive_stage(const CohesiveLevel& level)
   compare::Method m;
   m.key    = "cohesive";
   m.label  = "cohesive-crack model";
-  m.source = "ccnbd cohesive --target-pmax (bilinear law, P1, opening control, 1/8 model, mesh "
-             "h_front 1.5 mm): G_c whose P_max is the test's at the ASSUMED tensile strength "
-             "sigma_t = " +
+  m.source = "ccnbd cohesive --target-pmax (bilinear law, P2, opening control, 1/8 model, mesh "
+             "h_front 3 mm, h_global 10 mm, 3 layers; docs/cohesive.md Sect. 8): G_c whose P_max "
+             "is the test's at the ASSUMED tensile strength sigma_t = " +
              num(level.sigma_t_Pa / 1e6) +
              " MPa (no sourced sigma_t of Dazhou sandstone; at 4 MPa the test's P_max is out of "
-             "reach of the model, and K_IC,CZM grows with sigma_t), K_IC = sqrt(G_c E/(1 - nu^2))" +
+             "reach of the model; K_IC,CZM falls as sigma_t rises, towards the LEFM value: C-8 "
+             "0.851 / 0.795 / 0.773 MPa m^0.5 at 6 / 8 / 10 MPa, docs/cohesive.md Sect. 9), "
+             "K_IC = sqrt(G_c E/(1 - nu^2))" +
              (level.elastic_source.empty() ? "" : ", E and nu: " + level.elastic_source);
   if (!level.sets.empty())
   {
@@ -352,11 +376,14 @@ compare::Method cohesive_stage(const CohesiveLevel& level)
   {
     ParameterSet cp = fem::cohesive_parameters();
     ParameterSet mp = meshes::ccnbd_mesh_parameters();
-    // the defaults of `ccnbd cohesive`: a cohesive zone of ~20 mm needs no 0.25 mm front mesh
-    mp.set("mesh.h_front", "1.5e-3");
-    mp.set("mesh.h_global", "6e-3");
-    mp.set("mesh.refine_layers", "6");
-    cp.set("fem.degree", "1", "ccnbd report");
+    // docs/cohesive.md Sect. 8 (C-8, sigma_t 8 MPa): P2 on the 3 mm notch mesh gives P_max and
+    // K_IC,CZM within 0.1 % of the finer P2 meshes (l_cz/h 5.7 node spacings, not flagged); P1
+    // lies 1.5-6 % low in K
+    mp.set("mesh.h_front", "3e-3");
+    mp.set("mesh.h_global", "10e-3");
+    mp.set("mesh.refine_layers", "3");
+    cp.set("fem.degree", "2", "ccnbd report");
+    cp.set("cohesive.G_c", "160", "ccnbd report: start of the inverse iteration only");
     cp.set("control.mode", "opening", "ccnbd report");
     cp.set("cohesive.sigma_t", std::to_string(level.sigma_t_Pa), "--cohesive-sigma-t-MPa");
     if (level.E > 0)
@@ -369,59 +396,42 @@ compare::Method cohesive_stage(const CohesiveLevel& level)
     const std::string     dir     = ctx.cache_dir + "/cohesive-" + s.name + "-" + key;
     const std::string     summary = dir + "/cohesive_kic.json";
     compare::MethodResult r;
-    r.cached = fs::exists(summary);
-    if (r.cached)
-      log::info("report: cohesive model of " + s.name + " reused from " + dir);
-    else
-    {
-      log::info("report: cohesive model of " + s.name + ": G_c for P_max " + num(s.Pmax) +
-                " N at sigma_t " + num(level.sigma_t_Pa / 1e6) + " MPa");
-      fem::ensure_mpi();
-      fs::create_directories(dir);
-      write_file_atomic(dir + "/parameters.toml", cp.to_string() + "\n" + mp.to_string());
-      const auto     t0 = std::chrono::steady_clock::now();
-      nlohmann::json j;
-      try
-      {
-        const auto     k     = fem::cohesive_kic(s, cp, mp, dir + "/mesh");
-        nlohmann::json flags = nlohmann::json::array();
-        for (const auto& w : k.flags)
+    r.cached = compute_or_cache_failure(
+        dir, summary, cp.to_string() + "\n" + mp.to_string(),
+        "cohesive model of " + s.name + ": G_c for P_max " + num(s.Pmax) + " N at sigma_t " +
+            num(level.sigma_t_Pa / 1e6) + " MPa",
+        [&]
         {
-          const auto c = w.find(':');
-          flags.push_back({{"flag", c == std::string::npos || c > 40 ? "cohesive" : w.substr(0, c)},
-                           {"reason", w}});
-        }
-        j                                       = {{"status", k.G_c > 0 ? "computed" : "failed"},
-                                                   {"message",
+          const auto     k     = fem::cohesive_kic(s, cp, mp, dir + "/mesh");
+          nlohmann::json flags = nlohmann::json::array();
+          for (const auto& w : k.flags)
+          {
+            const auto c = w.find(':');
+            flags.push_back({{"flag", c == std::string::npos || c > 40 ? "cohesive" : w.substr(0, c)},
+                             {"reason", w}});
+          }
+          const std::string message =
               k.G_c > 0 ? ""
-                                                              : "no G_c reproduces the test's P_max" +
-                              (k.flags.empty() ? std::string() : ": " + k.flags.back())},
-                                                   {"P_target_N", k.P_target},
-                                                   {"P_max_N", k.P_max},
-                                                   {"G_c_J_per_m2", k.G_c},
-                                                   {"K_IC_Pa_sqrt_m", k.K_IC},
-                                                   {"sigma_t_Pa", k.sigma_t},
-                                                   {"E_Pa", k.E},
-                                                   {"nu", k.nu},
-                                                   {"l_cz_m", k.l_cz},
-                                                   {"min_elements_per_zone", k.min_elements_per_zone},
-                                                   {"converged", k.converged},
-                                                   {"evaluations", k.evaluations},
-                                                   {"flags", flags}};
-        if (k.front_at_peak.xz.size() >= 2)
-          write_file_atomic(dir + "/critical_front.csv", fem::front_polyline_csv(k.front_at_peak));
-      }
-      catch (const InputError&)
-      {
-        throw;
-      }
-      catch (const std::exception& e) // deterministic: kept, so a rerun does not repeat it
-      {
-        j = {{"status", "failed"}, {"message", e.what()}};
-      }
-      j["wall_s"] = seconds_since(t0);
-      write_json_summary(summary, j, "ccnbd report");
-    }
+                        : "no G_c reproduces the test's P_max" +
+                              (k.flags.empty() ? std::string() : ": " + k.flags.back());
+          nlohmann::json j = {{"status", k.G_c > 0 ? "computed" : "failed"},
+                              {"message", message},
+                              {"P_target_N", k.P_target},
+                              {"P_max_N", k.P_max},
+                              {"G_c_J_per_m2", k.G_c},
+                              {"K_IC_Pa_sqrt_m", k.K_IC},
+                              {"sigma_t_Pa", k.sigma_t},
+                              {"E_Pa", k.E},
+                              {"nu", k.nu},
+                              {"l_cz_m", k.l_cz},
+                              {"min_elements_per_zone", k.min_elements_per_zone},
+                              {"converged", k.converged},
+                              {"evaluations", k.evaluations},
+                              {"flags", flags}};
+          if (k.front_at_peak.xz.size() >= 2)
+            write_file_atomic(dir + "/critical_front.csv", fem::front_polyline_csv(k.front_at_peak));
+          return j;
+        });
     const auto j     = read_summary(summary);
     r.compute_wall_s = j.value("wall_s", 0.0);
     artifact_if(r, "parameters", dir + "/parameters.toml");

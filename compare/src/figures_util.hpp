@@ -32,6 +32,16 @@ inline std::string fmt(double v, int digits)
   return b;
 }
 
+// Text for SVG/XML: the five special characters as entities.
+inline std::string xml(const std::string& s)
+{
+  std::string o;
+  for (char c : s)
+    o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : c == '"' ? "&quot;"
+                                                                              : std::string(1, c);
+  return o;
+}
+
 inline std::string safe(const std::string& s)
 {
   std::string o;

@@ -5,7 +5,6 @@
 #include "ccnbd/core/log.hpp"
 #include "ccnbd/core/numbers.hpp"
 #include "ccnbd/core/output.hpp"
-#include "ccnbd/core/svg_plot.hpp"
 
 #include <cctype>
 #include <chrono>
@@ -545,70 +544,11 @@ std::string to_html(const Report& r)
   return os.str();
 }
 
-namespace
-{
-// Fig. 8 of the paper: K_IC by specimen and method, with the mean +- SD of each method, the
-// paper's values and the SCB line.
-Figure fig8(const Report& r)
-{
-  svg::BarChart c;
-  c.title  = "Mode-I fracture toughness of the CCNBD specimens (Fig. 8)";
-  c.ylabel = "K_IC [MPa m^0.5]";
-  for (const auto& s : r.set.specimens)
-    c.categories.push_back(s.name);
-  c.categories.push_back("mean +- SD");
-  std::ostringstream csv;
-  csv << "specimen,method,ystar,kic_Pa_sqrt_m,computed,paper_kic_Pa_sqrt_m\n";
-  for (std::size_t i = 0; i < r.methods.size(); ++i)
-  {
-    const auto&   m = r.methods[i];
-    svg::BarGroup g, paper;
-    g.label        = m.label;
-    g.color        = svg::palette_color(i);
-    paper.label    = "paper: " + m.label;
-    paper.color    = "#bbbbbb";
-    bool any_paper = false;
-    for (const auto& s : r.set.specimens)
-    {
-      const auto& res = r.results.at(s.name).at(m.key);
-      g.values.push_back(res.computed ? res.kic / 1e6 : std::nan(""));
-      g.errors.push_back(0);
-      const auto it =
-        m.paper_key.empty() ? s.kic_published.end() : s.kic_published.find(m.paper_key);
-      csv << s.name << "," << m.key << "," << res.ystar << "," << (res.computed ? res.kic : 0.0)
-          << "," << (res.computed ? 1 : 0) << ","
-          << (it != s.kic_published.end() ? std::to_string(it->second) : "") << "\n";
-      any_paper = any_paper || it != s.kic_published.end();
-      paper.values.push_back(it != s.kic_published.end() ? it->second / 1e6 : std::nan(""));
-      paper.errors.push_back(0);
-    }
-    g.values.push_back(r.summary[i].n ? r.summary[i].mean / 1e6 : std::nan(""));
-    g.errors.push_back(r.summary[i].sd / 1e6);
-    paper.values.push_back(r.summary[i].has_paper ? r.summary[i].paper_mean / 1e6 : std::nan(""));
-    paper.errors.push_back(0);
-    if (r.summary[i].n) // a method with no result would only leave a gap
-      c.groups.push_back(g);
-    if (any_paper)
-      c.groups.push_back(paper);
-  }
-  c.reference_lines.push_back({r.reference_kic / 1e6, "SCB " + fmt(r.reference_kic / 1e6, 2)});
-  Figure f;
-  f.id      = "kic_by_method";
-  f.title   = "Fig. 8: K_IC by specimen and method";
-  f.svg     = svg::to_svg(c);
-  f.csv     = csv.str();
-  f.caption = "K_IC of each specimen by each method that ran, with the mean and standard "
-              "deviation (error bar) per method, the values published by Xu et al. (grey) and "
-              "the SCB reference (dashed).";
-  return f;
-}
-} // namespace
-
 void write_report(Report& r, const std::string& dir, const std::string& command_line, bool png)
 {
   r.dir = dir;
   if (r.figures.empty() || r.figures.front().id != "kic_by_method")
-    r.figures.insert(r.figures.begin(), fig8(r));
+    r.figures.insert(r.figures.begin(), kic_by_method_figure(r));
   for (const auto& f : r.figures)
     if (f.computed())
     {

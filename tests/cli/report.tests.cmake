@@ -18,6 +18,7 @@ ccnbd_cli_test(report_fixture RC 0
                CMD report --specimens ${report_fx}/c8.csv --reference ${data}/reference-kic.csv
                    --methods isrm,wang2013,fem_stca,g_method,fem_curved,fem_isok,cohesive
                    ${report_runs} ${report_coarse} --fem-convergence ${report_fx}/convergence.csv
+                   --dem-resolution ${report_fx}/study_runs.csv
                    --out ${work}/report_fixture/out)
 set_tests_properties(cli.report_fixture PROPERTIES FIXTURES_SETUP report_fixture)
 find_program(CCNBD_PYTHON3 python3)
@@ -34,6 +35,13 @@ ccnbd_cli_test(report_fixture_bad_row RC 2
                NOFILE ${work}/report_fixture_bad_row/out
                CMD report --specimens ${report_fx}/c8-bad-row.csv --reference ${data}/reference-kic.csv
                    ${report_runs} --out ${work}/report_fixture_bad_row/out)
+# A --dem-resolution file that is not a `ccnbd gmethod study` table: exit 2 before any stage.
+ccnbd_cli_test(report_bad_dem_resolution RC 2
+               OUT "--dem-resolution: .*c8.csv: not a .ccnbd gmethod study. table"
+               NOFILE ${work}/report_bad_dem_resolution/out
+               CMD report --specimens ${report_fx}/c8.csv --reference ${data}/reference-kic.csv
+                   ${report_runs} --dem-resolution ${report_fx}/c8.csv
+                   --out ${work}/report_bad_dem_resolution/out)
 ccnbd_cli_test(report_dem_run_unknown_specimen RC 2
                OUT "--dem-run: specimen 'C-9' is not in .*c8.csv"
                NOFILE ${work}/report_dem_run_unknown_specimen/out

@@ -2,6 +2,8 @@
 // and from the prepared DEM and FEM outputs of tests/compare/data/report-fixture (README there).
 #include "ccnbd/compare/figures.hpp"
 #include "ccnbd/compare/gmethod_run.hpp"
+#include "ccnbd/compare/gmethod_study.hpp"
+#include "ccnbd/core/csv.hpp"
 #include "ccnbd/compare/kic.hpp"
 #include "ccnbd/compare/report.hpp"
 #include "ccnbd/core/error.hpp"
@@ -301,16 +303,78 @@ TEST(ReportFigures, SpeedAccuracyFromAStudyOrNotComputed)
   const auto none = dem_resolution_figure("");
   EXPECT_FALSE(none.computed());
   EXPECT_NE(none.reason.find("--dem-resolution"), std::string::npos);
-  // The columns of `ccnbd gmethod study` (study_levels.csv), coarse to fine.
+  // The hand-made study_runs.csv of `ccnbd gmethod study` (fixture): per level the mean and
+  // sample SD over the seeds, computed here from the rows.
+  const auto runs = fixture + "/study_runs.csv";
+  const auto f    = dem_resolution_figure(runs);
+  ASSERT_TRUE(f.computed()) << f.reason;
+  const auto                                 t = read_csv_table(runs);
+  std::map<std::string, std::vector<double>> k, w;
+  for (std::size_t i = 0; i < t.rows.size(); ++i)
+  {
+    k[t.text[i][t.column("level")]].push_back(t.at(i, t.column("kic_plane_strain_Pa_sqrt_m")));
+    w[t.text[i][t.column("level")]].push_back(t.at(i, t.column("wall_s")));
+  }
   const auto dir = scratch("study");
-  write_file_atomic((dir / "levels.csv").string(),
-                    "level,kic_mean_Pa_sqrt_m,kic_rel_to_finest,wall_mean_s\n"
-                    "l0,2.0e6,0.25,10\nl1,1.7e6,0.0625,40\nl2,1.6e6,0,160\n");
-  const auto f = dem_resolution_figure((dir / "levels.csv").string());
-  ASSERT_TRUE(f.computed());
-  EXPECT_NE(f.csv.find("40,0.0625"), std::string::npos);
+  write_file_atomic((dir / "fig.csv").string(), f.csv);
+  const auto out = read_csv_table((dir / "fig.csv").string());
+  ASSERT_EQ(out.rows.size(), 3u);
+  for (std::size_t i = 0; i < out.rows.size(); ++i)
+  {
+    const auto& v = k[out.text[i][0]];
+    double      m = 0, sd = 0, wm = 0;
+    for (double x : v)
+      m += x / v.size();
+    for (double x : v)
+      sd += (x - m) * (x - m) / (v.size() - 1);
+    for (double x : w[out.text[i][0]])
+      wm += x / v.size();
+    EXPECT_NEAR(out.at(i, out.column("kic_mean_Pa_sqrt_m")), m, 1e-6 * m) << out.text[i][0];
+    EXPECT_NEAR(out.at(i, out.column("kic_sd_Pa_sqrt_m")), std::sqrt(sd), 1e-6 * m);
+    EXPECT_NEAR(out.at(i, out.column("wall_mean_s")), wm, 1e-9 * wm);
+  }
+  EXPECT_EQ(out.text[2][0], "fine"); // coarse to fine, the finest last
+  EXPECT_NE(f.caption.find("finest level fine: 0.585 +- 0.007 (SD)"), std::string::npos)
+      << f.caption;
+  EXPECT_NE(f.svg.find("finest, +- SD"), std::string::npos);
+  EXPECT_NE(f.caption.find("Study: "), std::string::npos) << f.caption;
+  // study_levels.csv as the study writes it gives the same levels.
+  std::vector<StudyRun> rv;
+  for (std::size_t i = 0; i < t.rows.size(); ++i)
+  {
+    StudyRun r;
+    r.level        = t.text[i][t.column("level")];
+    r.radius_mean  = t.at(i, t.column("radius_mean_m"));
+    r.kic          = t.at(i, t.column("kic_plane_strain_Pa_sqrt_m"));
+    r.wall_seconds = t.at(i, t.column("wall_s"));
+    rv.push_back(r);
+  }
+  write_file_atomic((dir / "study_levels.csv").string(), levels_csv(summarize_study(rv)));
+  const auto g = dem_resolution_figure((dir / "study_levels.csv").string());
+  ASSERT_TRUE(g.computed()) << g.reason;
+  write_file_atomic((dir / "fig-levels.csv").string(), g.csv);
+  const auto gl = read_csv_table((dir / "fig-levels.csv").string());
+  ASSERT_EQ(gl.rows.size(), out.rows.size());
+  for (std::size_t i = 0; i < gl.rows.size(); ++i)
+    for (std::size_t c = 1; c < gl.columns.size(); ++c) // study_levels.csv has 6 digits
+      EXPECT_NEAR(gl.at(i, c), out.at(i, c), 1e-5 * std::abs(out.at(i, c))) << gl.columns[c];
+  // Bad files: an error naming the file and what is wrong, no figure.
   write_file_atomic((dir / "bad.csv").string(), "level,particles\nl0,100\n");
   EXPECT_THROW(dem_resolution_figure((dir / "bad.csv").string()), InputError);
+  write_file_atomic((dir / "nan.csv").string(),
+                    "level,kic_mean_Pa_sqrt_m,wall_mean_s\nl0,-1,10\n");
+  try
+  {
+    dem_resolution_figure((dir / "nan.csv").string());
+    ADD_FAILURE() << "no error";
+  }
+  catch (const InputError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("nan.csv:2: level 'l0': kic_mean_Pa_sqrt_m = -1"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(dem_resolution_figure((dir / "missing.csv").string()), InputError);
   fs::remove_all(dir);
 }
 
@@ -381,4 +445,66 @@ TEST(Report, Fig9DrawsTheIsoKAndCohesiveFrontsWhenGiven)
   EXPECT_NE(fig.svg.find("DEM at peak force: not computed"), std::string::npos);
   EXPECT_NE(fig.caption.find("g_method not selected"), std::string::npos) << fig.caption;
   fs::remove_all(dir);
+}
+
+namespace
+{
+// A method with the given K_IC per specimen [MPa m^0.5] (NaN: not computed), flagged where asked.
+Method fixed_method(const std::string& key, std::map<std::string, double> kic,
+                    std::set<std::string> flagged)
+{
+  Method m;
+  m.key   = key;
+  m.label = key;
+  m.run   = [kic, flagged](const Specimen& s, const MethodContext&) {
+    const auto it = kic.find(s.name);
+    if (it == kic.end())
+      return MethodResult::not_computed("not in this test");
+    MethodResult r;
+    r.computed = true;
+    r.kic      = it->second * 1e6;
+    if (flagged.count(s.name))
+      r.flag("test", "flagged by the test");
+    return r;
+  };
+  return m;
+}
+} // namespace
+
+// Fig. 8 (issue 9): the last clean report's "FEM on the DEM front" cell of C-35 (5.92, flagged)
+// set the axis and squeezed every other bar below 1 MPa m^0.5. The axis now comes from the
+// unflagged values; the outlier and the mean it drags up are clipped, marked and written.
+TEST(ReportFigures, Fig8AxisIsNotSetByAFlaggedOutlier)
+{
+  const auto r = dazhou({fixed_method("fem_curved", {{"C-8", 0.847}, {"C-35", 5.92}}, {"C-35"}),
+                         fixed_method("cohesive",
+                                      {{"C-1", 0.759}, {"C-8", 0.772}, {"C-12", 0.753}, {"C-35", 0.794}},
+                                      {"C-1", "C-8", "C-12", "C-35"})});
+  const auto axis = kic_axis(r);
+  // The largest unflagged bar is fem_curved on C-8 (the paper's values and ours are below it).
+  EXPECT_NEAR(axis.top, 1.1 * 0.847, 1e-12);
+  EXPECT_NEAR(axis.outlier_above, 1.5 * 0.847, 1e-12);
+  const auto f = kic_by_method_figure(r);
+  ASSERT_TRUE(f.computed());
+  EXPECT_NE(f.csv.find("C-35,fem_curved,,5920000,,1,1,1,"), std::string::npos) << f.csv;
+  EXPECT_NE(f.csv.find("C-8,fem_curved,,847000,,1,0,0,"), std::string::npos) << f.csv;
+  EXPECT_NE(f.csv.find("C-35,cohesive,,794000,,1,1,0,"), std::string::npos) << f.csv; // in range
+  EXPECT_NE(f.csv.find("mean,fem_curved,,3383500,"), std::string::npos) << f.csv;
+  EXPECT_NE(f.svg.find(">5.92</text>"), std::string::npos);
+  EXPECT_NE(f.svg.find(">3.38 +- 3.59</text>"), std::string::npos);
+  EXPECT_NE(f.svg.find("outlier: bar clipped at 0.93"), std::string::npos);
+  EXPECT_NE(f.caption.find("C-35 fem_curved 5.92 (flagged)"), std::string::npos) << f.caption;
+  EXPECT_TRUE(balanced(f.svg));
+  // Without outliers every bar sets the axis, as before, and nothing is clipped.
+  const auto plain = dazhou();
+  double     top   = 0.56;
+  for (const auto& m : plain.summary)
+    top = std::max(top, (m.mean + m.sd) / 1e6);
+  for (const auto& s : plain.set.specimens)
+    for (const auto& [key, v] : s.kic_published)
+      top = std::max(top, v / 1e6);
+  EXPECT_NEAR(kic_axis(plain).top, 1.1 * top, 1e-12);
+  const auto pf = kic_by_method_figure(plain);
+  EXPECT_EQ(pf.svg.find("outlier"), std::string::npos);
+  EXPECT_NE(pf.caption.find("value written: none"), std::string::npos) << pf.caption;
 }

@@ -14,10 +14,22 @@ struct FigureInputs
 {
   /// `ccnbd ystar --convergence` output (level, wall_s, error_vs_finest, max_dofs, ...).
   std::string fem_convergence_csv;
-  /// A DEM resolution study: columns wall_s and relative_error or kic_Pa_sqrt_m (the last row is
-  /// the finest); optional particles.
+  /// A DEM resolution study of `ccnbd gmethod study`: its study_runs.csv or study_levels.csv.
   std::string dem_resolution_csv;
 };
+
+/// Fig. 8's value axis [MPa m^0.5]: the unflagged K_IC cells, the paper's values and the SCB line
+/// set the scale; a bar above `outlier_above` (1.5 times that) is drawn clipped at `top` with a
+/// marker and its value written, so that one flagged outlier cannot squeeze the other bars.
+struct KicAxis
+{
+  double top           = 0; ///< the axis' upper limit
+  double outlier_above = 0; ///< bars above this are clipped
+};
+KicAxis kic_axis(const Report& r);
+/// Fig. 8: K_IC by specimen and method, mean +- SD per method, the paper's values grey, the SCB
+/// line dashed, on the axis of kic_axis (CSV: flagged and clipped_at_axis_top per bar).
+Figure kic_by_method_figure(const Report& r);
 
 /// Every figure after Fig. 8, in report order: force-displacement, and per specimen with a DEM
 /// run Figs. 4, 6, 7, then Fig. 9 per specimen, K along the fronts, the speed-accuracy charts.
@@ -39,7 +51,10 @@ Figure critical_fronts_figure(const Specimen& s, const std::map<std::string, Met
 Figure front_K_figure(const Report& r);
 /// Speed-accuracy of the FEM (error of Y*_min against the finest level versus wall time).
 Figure fem_convergence_figure(const std::string& csv_path);
-/// Speed-accuracy of the DEM resolution study.
+/// Speed-accuracy of the DEM resolution study (`ccnbd gmethod study`'s study_runs.csv, levels by
+/// summarize_study, or its study_levels.csv): K_IC mean +- SD per level against the mean wall
+/// time per run, the finest level's band; "not computed" for "", InputError naming the file for
+/// a file that is not such a table.
 Figure dem_resolution_figure(const std::string& csv_path);
 
 /// A polyline on the crack plane (x_m, z_m columns), e.g. a critical front.
