@@ -84,21 +84,10 @@ std::vector<EnergySample> read_energy_samples(const std::string& path,
   return s;
 }
 
-// The inverse of ChevronGeometry::ligament_area by bisection (the same as fem's
-// straight_length_for_area, which compare/ cannot call: fem/ is not a dependency of compare/).
+// The straight front of the same crack area (ChevronGeometry::straight_front_for_area).
 double equivalent_straight_front(const meshes::ChevronGeometry& g, double A)
 {
-  if (!(A > 0))
-    return g.a0;
-  if (A >= g.ligament_area(g.a1))
-    return g.a1 + (A - g.ligament_area(g.a1)) / g.B;
-  double lo = g.a0, hi = g.a1;
-  for (int i = 0; i < 100; ++i)
-  {
-    const double m = 0.5 * (lo + hi);
-    (g.ligament_area(m) < A ? lo : hi) = m;
-  }
-  return 0.5 * (lo + hi);
+  return g.straight_front_for_area(A);
 }
 
 // Sect. 3-4.3: the area follows the AE outline at every energy sample; G is the slope of E_s

@@ -191,16 +191,7 @@ double cracked_ligament_area(const meshes::ChevronGeometry& g,
 
 double straight_length_for_area(const meshes::ChevronGeometry& g, double A)
 {
-  // past a1 the straight front crosses the whole thickness: the area grows by B per unit a
-  if (A >= g.ligament_area(g.a1))
-    return g.a1 + (A - g.ligament_area(g.a1)) / g.B;
-  double lo = g.a0, hi = g.a1;
-  for (int i = 0; i < 100; ++i)
-  {
-    const double m = 0.5 * (lo + hi);
-    (g.ligament_area(m) < A ? lo : hi) = m;
-  }
-  return 0.5 * (lo + hi);
+  return g.straight_front_for_area(A);
 }
 
 std::vector<Point2> drop_collinear_nodes(const std::vector<Point2>& f, double tol)

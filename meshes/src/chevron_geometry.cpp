@@ -111,4 +111,19 @@ double ChevronGeometry::ligament_area(double a) const
     area += B * (a - a1);
   return area;
 }
+
+double ChevronGeometry::straight_front_for_area(double A) const
+{
+  if (!(A > 0))
+    return a0;
+  if (A >= ligament_area(a1))
+    return a1 + (A - ligament_area(a1)) / B;
+  double lo = a0, hi = a1;
+  for (int i = 0; i < 100; ++i)
+  {
+    const double m = 0.5 * (lo + hi);
+    (ligament_area(m) < A ? lo : hi) = m;
+  }
+  return 0.5 * (lo + hi);
+}
 } // namespace ccnbd::meshes

@@ -69,6 +69,17 @@ TEST(ChevronGeometry, LigamentAreaMatchesNumericalIntegration)
   EXPECT_NEAR(g.ligament_area(g.a1 + 1e-3), g.ligament_area(g.a1) + g.B * 1e-3, 1e-12);
 }
 
+// The straight front of a given crack area (used by the G-method's alpha_eq and the curved-front
+// straight-front check) inverts ligament_area inside the chevron and past a1; no area -> a0.
+TEST(ChevronGeometry, StraightFrontForAreaInvertsTheLigamentArea)
+{
+  const auto g = ChevronGeometry::from_notch(36.9e-3, 30.5e-3, 0.241 * 36.9e-3, 0.727 * 36.9e-3);
+  for (double a : {g.a0 + 1e-4, 0.3 * 36.9e-3, 0.53 * 36.9e-3, g.a1 - 1e-5, g.a1 + 2e-3})
+    EXPECT_NEAR(g.straight_front_for_area(g.ligament_area(a)), a, 1e-9);
+  EXPECT_DOUBLE_EQ(g.straight_front_for_area(0.0), g.a0);
+  EXPECT_DOUBLE_EQ(g.straight_front_for_area(-1.0), g.a0);
+}
+
 TEST(ChevronGeometry, SawInverseRecoversTheNotch)
 {
   const auto g = ChevronGeometry::from_notch(36.9e-3, 30.5e-3, 0.241 * 36.9e-3, 0.727 * 36.9e-3);

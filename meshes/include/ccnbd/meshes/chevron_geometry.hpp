@@ -44,5 +44,9 @@ struct ChevronGeometry
   double notch_half_length(double z) const;
   /// Area of the uncut ligament between a0 and a (one side of the disc centre) [m^2].
   double ligament_area(double a) const;
+  /// The crack length of the straight through-thickness front that cuts `area` (one side) of
+  /// the ligament: the inverse of ligament_area (bisection; past a1 the area grows by B per
+  /// unit a); a0 for area <= 0.
+  double straight_front_for_area(double area) const;
 };
 } // namespace ccnbd::meshes
