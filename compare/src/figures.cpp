@@ -377,7 +377,7 @@ Figure energy_area_figure(const Specimen& s, const MethodResult& dem)
       "Accumulated fracture energy E_s against the fracture area A in the DEM test of " + s.name +
           "; dashed: the linear regression of the widest group around the peak (" + fit_text +
           "); the G-method's G = " + fmt(j.value("G_J_per_m2", 0.0), 1) +
-          " J/m^2 is the mean over the groups (Eqs. 2-3; paper's Fig. 7). From " + path + ".");
+          " J/m^2 is the inverse-variance weighted mean over the groups (Eqs. 2-3; paper's Fig. 7). From " + path + ".");
 }
 
 } // namespace ccnbd::compare
