@@ -1,19 +1,70 @@
 #!/usr/bin/env python3
 """Multi-resolution packing against the uniform one (issue 5, docs/dem-calibration.md Sect. 3).
 
-    scripts/check-multires.py STUDY_LEVELS_CSV UNIFORM_LEVEL BAND_LEVEL [--tolerance 0.02]
+    scripts/check-multires.py STUDY_LEVELS_CSV UNIFORM_LEVEL BAND_LEVEL
+                              [--tolerance 0.02] [--decide equivalence|not-outside]
 
-Reads the `study_levels.csv` of a `ccnbd gmethod-study` that ran both scenes with the same seeds
-and compares the band packing's mean P_max and mean K_IC (plane strain) with the uniform
-packing's. Prints one line per quantity (means, relative difference, standard error of the
-difference from the two seed spreads) and "check_multires: ok" when both relative differences
-are within the tolerance, otherwise "check_multires: FAILED ..." and exit status 1. Bad input:
-exit status 2 with the reason.
+Reads the `study_levels.csv` of a `ccnbd gmethod-study` that ran both scenes (seeds drawn
+independently on each side) and compares the band packing's mean P_max and mean K_IC (plane
+strain) with the uniform packing's: the relative difference of the means d, its standard error
+from the two seed spreads (Welch), and the 95 % confidence interval d +- t se (Student t with
+the Welch-Satterthwaite degrees of freedom). Each quantity gets one verdict:
+
+    within   the whole interval lies inside +-tolerance: equivalence shown (two one-sided tests
+             at 2.5 % each);
+    outside  the whole interval lies beyond +-tolerance: a difference larger than the tolerance
+             shown;
+    unresolved  neither: the seeds cannot decide at this scatter.
+
+--decide equivalence (default): exit 0 only when both are "within" (the claim "within 2 %").
+--decide not-outside: exit 0 unless one is "outside" (a regression check with few seeds: it
+catches a band packing that is shown to be off by more than the tolerance; it cannot show the
+equivalence, and says how wide its interval is).
+Prints one line per quantity and "check_multires: ok" or "check_multires: FAILED ..." (exit 1).
+Bad input: exit status 2 with the reason.
 """
 import argparse
 import csv
 import math
 import sys
+
+# Two-sided 95 % quantiles of Student's t for 1..30 degrees of freedom, then 40, 60, 120, inf.
+T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179,
+        2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
+        2.060, 2.056, 2.052, 2.048, 2.045, 2.042]
+T975_TAIL = [(40, 2.021), (60, 2.000), (120, 1.980), (math.inf, 1.960)]
+
+
+def t975(df):
+    """Two-sided 95 % Student t quantile, degrees of freedom rounded down (conservative)."""
+    k = max(1, int(math.floor(df)))
+    if k <= 30:
+        return T975[k - 1]
+    for n, t in T975_TAIL:
+        if k <= n:
+            return t
+    return 1.960
+
+
+def compare(mu, su, nu_, mb, sb, nb, tol):
+    """Relative difference (mb - mu) / mu, its standard error, the interval and the verdict."""
+    rel = (mb - mu) / mu
+    vu, vb = su * su / nu_, sb * sb / nb
+    se = math.sqrt(vu + vb) / abs(mu)
+    if vu + vb > 0:
+        den = (vu * vu / (nu_ - 1) if nu_ > 1 else 0) + (vb * vb / (nb - 1) if nb > 1 else 0)
+        df = (vu + vb) ** 2 / den if den > 0 else math.inf
+    else:
+        df = math.inf
+    half = t975(df) * se
+    lo, hi = rel - half, rel + half
+    if -tol <= lo and hi <= tol:
+        verdict = "within"
+    elif lo > tol or hi < -tol:
+        verdict = "outside"
+    else:
+        verdict = "unresolved"
+    return rel, se, df, lo, hi, verdict
 
 
 def main():
@@ -23,6 +74,9 @@ def main():
     ap.add_argument("band")
     ap.add_argument("--tolerance", type=float, default=0.02,
                     help="largest relative difference of the means (default 0.02 = the issue's 2 %%)")
+    ap.add_argument("--decide", choices=("equivalence", "not-outside"), default="equivalence",
+                    help="equivalence: pass only when shown within the tolerance (default); "
+                         "not-outside: fail only when shown outside it")
     a = ap.parse_args()
     if not 0 < a.tolerance < 1:
         print(f"check_multires: --tolerance {a.tolerance} is out of range (0, 1)", file=sys.stderr)
@@ -43,24 +97,35 @@ def main():
     for label, mean_key, sd_key, unit, scale in (
             ("P_max", "peak_force_mean_N", "peak_force_sd_N", "N", 1.0),
             ("K_IC", "kic_mean_Pa_sqrt_m", "kic_sd_Pa_sqrt_m", "MPa m^0.5", 1e-6)):
-        mu, mb = float(u[mean_key]), float(b[mean_key])
-        nu_, nb = int(u["runs"]), int(b["runs"])
-        su, sb = float(u[sd_key]), float(b[sd_key])
-        rel = (mb - mu) / mu
-        se = math.sqrt(su * su / nu_ + sb * sb / nb) / mu
+        try:
+            mu, mb = float(u[mean_key]), float(b[mean_key])
+            nu_, nb = int(u["runs"]), int(b["runs"])
+            su, sb = float(u[sd_key]), float(b[sd_key])
+        except (KeyError, ValueError) as e:
+            print(f"check_multires: {a.levels_csv}: column {e} missing or not a number",
+                  file=sys.stderr)
+            return 2
+        if not (mu > 0 and nu_ >= 1 and nb >= 1):
+            print(f"check_multires: {a.levels_csv}: {label}: uniform mean {mu} with {nu_} runs, "
+                  f"band {nb} runs (need a positive mean and at least one run each)",
+                  file=sys.stderr)
+            return 2
+        rel, se, df, lo, hi, verdict = compare(mu, su, nu_, mb, sb, nb, a.tolerance)
         print(f"{label}: uniform {mu * scale:.4g} {unit} (n {nu_}, sd {su * scale:.3g}), "
               f"band {mb * scale:.4g} {unit} (n {nb}, sd {sb * scale:.3g}), "
-              f"difference {100 * rel:+.2f} % (standard error {100 * se:.2f} %), "
-              f"tolerance {100 * a.tolerance:.1f} %")
-        if abs(rel) > a.tolerance:
-            failed.append(f"{label} {100 * rel:+.2f} %")
+              f"difference {100 * rel:+.2f} % (standard error {100 * se:.2f} %, "
+              f"95 % interval {100 * lo:+.2f} … {100 * hi:+.2f} %, df {df:.1f}): {verdict} "
+              f"+-{100 * a.tolerance:.1f} %")
+        if verdict == "outside" or (a.decide == "equivalence" and verdict != "within"):
+            failed.append(f"{label} {verdict} ({100 * lo:+.2f} … {100 * hi:+.2f} %)")
     print(f"band particles {float(b['particles']):.0f} against {float(u['particles']):.0f} "
           f"({float(b['particles']) / float(u['particles']):.2f} x), wall per run "
           f"{float(b['wall_mean_s']):.1f} s against {float(u['wall_mean_s']):.1f} s")
     if failed:
-        print("check_multires: FAILED: " + ", ".join(failed) + f" outside {100 * a.tolerance:.1f} %")
+        print("check_multires: FAILED (" + a.decide + "): " + ", ".join(failed) +
+              f", tolerance {100 * a.tolerance:.1f} %")
         return 1
-    print("check_multires: ok")
+    print("check_multires: ok (" + a.decide + ")")
     return 0
 
 

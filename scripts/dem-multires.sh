@@ -1,28 +1,39 @@
 #!/bin/sh
 # Multi-resolution packing against the uniform one (issue 5, docs/dem-calibration.md Sect. 3):
-# two G-method studies with the same five seeds, each a band packing and the uniform packing of
-# its band's particle size:
-#   level 1: ccnbd-c8-level1-band.toml (1.20-1.34 mm in |y| < 6 mm, 1.80-2.01 mm outside)
-#            against ccnbd-c8-level1.toml (1.20-1.34 mm everywhere);
-#   level 3: ccnbd-c8-coarse.toml, the report's scene (0.80-0.89 mm in |y| < 5 mm, 1.20-1.34 mm
-#            outside) against ccnbd-c8-level3.toml (0.80-0.89 mm everywhere);
-# then scripts/check-multires.py on each: mean P_max and mean K_IC of the band packing within
-# 2 % of the uniform one. Finished runs are reused (ccnbd gmethod-study).
-#   scripts/dem-multires.sh [BUILD_DIR] [OUT_DIR] [SEEDS]
+# G-method studies of a band packing and the uniform packing of its band's particle size, the same
+# SEEDS seeds on each side, then scripts/check-multires.py on each pair: the 95 % confidence
+# interval of the difference of the mean P_max and of the mean K_IC must lie within +-2 %.
+#   level1-paper (default): ccnbd-c8-level1-band-paper.toml (the paper band's design in fine
+#            radii: 1.20-1.34 mm in |y| < 14 mm = 11 r, 2.76-3.08 mm outside) against
+#            ccnbd-c8-level1.toml (1.20-1.34 mm everywhere);
+#   with ALL=1 also
+#   level1:  ccnbd-c8-level1-band.toml (1.20-1.34 mm in |y| < 6 mm, 1.80-2.01 mm outside)
+#            against ccnbd-c8-level1.toml;
+#   level3:  ccnbd-c8-coarse.toml, the report's scene (0.80-0.89 mm in |y| < 5 mm, 1.20-1.34 mm
+#            outside) against ccnbd-c8-level3.toml (0.80-0.89 mm everywhere).
+# Finished runs are reused (ccnbd gmethod-study), so SEEDS can be raised in steps.
+#   scripts/dem-multires.sh [BUILD_DIR] [OUT_DIR] [SEEDS]      (SEEDS default 36; THREADS=2)
 set -e
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
 out=${2:-$root/out/dem-multires}
-seeds=${3:-5}
+seeds=${3:-36}
 ref=$root/data/reference-kic.csv
 E_GPa=$(awk -F, '$1 == "dem_E_ucs" { print $2 / 1e9 }' "$ref")
 nu=$(awk -F, '$1 == "dem_nu_ucs" { print $2 }' "$ref")
 s=$root/data/scenes
+pairs="ccnbd-c8-level1:ccnbd-c8-level1-band-paper:level1-paper"
+if [ "${ALL:-0}" = 1 ]; then
+  pairs="$pairs ccnbd-c8-level1:ccnbd-c8-level1-band:level1 ccnbd-c8-level3:ccnbd-c8-coarse:level3"
+fi
 status=0
-for pair in "ccnbd-c8-level1 ccnbd-c8-level1-band level1" "ccnbd-c8-level3 ccnbd-c8-coarse level3"; do
-  set -- $pair
-  "$build/cli/ccnbd" gmethod-study "$s/$1.toml" "$s/$2.toml" --out "$out/$3" --E "$E_GPa" --nu "$nu" \
-    --seeds "$seeds" --seeded-levels 2 --threads "${THREADS:-2}"
-  python3 "$root/scripts/check-multires.py" "$out/$3/study_levels.csv" "$1" "$2" || status=1
+for pair in $pairs; do
+  uniform=${pair%%:*}
+  rest=${pair#*:}
+  band=${rest%%:*}
+  name=${rest#*:}
+  "$build/cli/ccnbd" gmethod-study "$s/$uniform.toml" "$s/$band.toml" --out "$out/$name" --E "$E_GPa" \
+    --nu "$nu" --seeds "$seeds" --seeded-levels 2 --threads "${THREADS:-2}" --quiet
+  python3 "$root/scripts/check-multires.py" "$out/$name/study_levels.csv" "$uniform" "$band" || status=1
 done
 exit $status
