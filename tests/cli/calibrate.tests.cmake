@@ -19,20 +19,21 @@ ccnbd_cli_test(gmethod_study_not_ccnbd RC 2 OUT "ucs-synthetic.toml: key 'scene.
                CMD gmethod-study ${data}/scenes/ucs-synthetic.toml --E 3.66 --nu 0.28
                    --out ${work}/gmethod_study_not_ccnbd/out)
 
-# The multi-resolution packing against the uniform one at level 1 (issue 5): three seeds each of
+# The multi-resolution packing against the uniform one at level 1 (issue 5): six seeds each of
 # ccnbd-c8-level1-band-paper.toml (the paper band's design in fine radii: band 11 r, outer radii
-# 2.3 x) and the uniform ccnbd-c8-level1.toml, to 75 % post-peak with the G-method (about 2.5 min
+# 2.3 x) and the uniform ccnbd-c8-level1.toml, to 75 % post-peak with the G-method (about 5 min
 # on 2 threads), then scripts/check-multires.py --decide not-outside: it fails when the band
 # packing's mean P_max or K_IC is shown (95 % interval wholly outside) to differ from the uniform
-# one by more than 2 %. Three seeds cannot show the equivalence (interval about +-5 % wide at a
-# seed scatter of 3-6 %); docs/dem-calibration.md Sect. 3 does that with more seeds
+# one by more than 2 %. Six seeds cannot show the equivalence: at a seed scatter of 4-6 % the
+# interval is about +-4 % (P_max) and +-7 % (K_IC) wide, so the test catches a band that is off by
+# more than about 6 % (P_max) or 9 % (K_IC); docs/dem-calibration.md Sect. 3 has the 36-seed study
 # (scripts/dem-multires.sh).
 find_program(CCNBD_PYTHON3 python3)
 if(CCNBD_PYTHON3)
   add_test(NAME cli.dem_multires_level1
            COMMAND sh -c "rm -rf '${work}/dem_multires_level1' && '$<TARGET_FILE:ccnbd>' gmethod-study \
 '${data}/scenes/ccnbd-c8-level1.toml' '${data}/scenes/ccnbd-c8-level1-band-paper.toml' \
---out '${work}/dem_multires_level1' --E 3.66 --nu 0.28 --seeds 3 --seeded-levels 2 --threads 2 --quiet \
+--out '${work}/dem_multires_level1' --E 3.66 --nu 0.28 --seeds 6 --seeded-levels 2 --threads 2 --quiet \
 && '${CCNBD_PYTHON3}' '${PROJECT_SOURCE_DIR}/scripts/check-multires.py' \
 '${work}/dem_multires_level1/study_levels.csv' ccnbd-c8-level1 ccnbd-c8-level1-band-paper \
 --decide not-outside")
@@ -44,20 +45,20 @@ endif()
 # unresolved (fails the equivalence, passes not-outside); a missing level exits 2 naming it.
 if(CCNBD_PYTHON3)
   set(multires_table ${CMAKE_CURRENT_SOURCE_DIR}/data/multires_levels.csv)
-  set(check_multires ${CCNBD_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-multires.py ${multires_table})
-  add_test(NAME cli.check_multires_within COMMAND ${check_multires} uniform same)
-  set_tests_properties(cli.check_multires_within PROPERTIES PASS_REGULAR_EXPRESSION
-                       "P_max: .*difference \\+0\\.20 % .*: within.*K_IC: .*within.*check_multires: ok \\(equivalence\\)")
-  add_test(NAME cli.check_multires_outside COMMAND ${check_multires} uniform off --decide not-outside)
-  set_tests_properties(cli.check_multires_outside PROPERTIES PASS_REGULAR_EXPRESSION
-                       "check_multires: FAILED \\(not-outside\\): P_max outside \\(\\+8\\.97 .* \\+11\\.03 %\\)")
-  add_test(NAME cli.check_multires_unresolved COMMAND ${check_multires} uniform few)
-  set_tests_properties(cli.check_multires_unresolved PROPERTIES PASS_REGULAR_EXPRESSION
-                       "check_multires: FAILED \\(equivalence\\): P_max unresolved")
-  add_test(NAME cli.check_multires_unresolved_not_outside COMMAND ${check_multires} uniform few --decide not-outside)
-  set_tests_properties(cli.check_multires_unresolved_not_outside PROPERTIES PASS_REGULAR_EXPRESSION
-                       "unresolved.*check_multires: ok \\(not-outside\\)")
-  add_test(NAME cli.check_multires_no_level COMMAND ${check_multires} uniform band)
-  set_tests_properties(cli.check_multires_no_level PROPERTIES PASS_REGULAR_EXPRESSION
-                       "multires_levels.csv: no level 'band' \\(levels: uniform, same, off, few\\)")
+  function(check_multires_test name regex)
+    add_test(NAME cli.check_multires_${name}
+             COMMAND ${CCNBD_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-multires.py ${multires_table} ${ARGN})
+    set_tests_properties(cli.check_multires_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+  endfunction()
+  check_multires_test(within
+                      "P_max: .*difference \\+0\\.20 % .*: within.*K_IC: .*within.*check_multires: ok \\(equivalence\\)"
+                      uniform same)
+  check_multires_test(outside
+                      "check_multires: FAILED \\(not-outside\\): P_max outside \\(\\+8\\.97 .* \\+11\\.03 %\\)"
+                      uniform off --decide not-outside)
+  check_multires_test(unresolved "check_multires: FAILED \\(equivalence\\): P_max unresolved" uniform few)
+  check_multires_test(unresolved_not_outside "unresolved.*check_multires: ok \\(not-outside\\)"
+                      uniform few --decide not-outside)
+  check_multires_test(no_level "multires_levels.csv: no level 'band' \\(levels: uniform, same, off, few\\)"
+                      uniform band)
 endif()
