@@ -12,12 +12,12 @@
 #   level3:  ccnbd-c8-coarse.toml, the report's scene (0.80-0.89 mm in |y| < 5 mm, 1.20-1.34 mm
 #            outside) against ccnbd-c8-level3.toml (0.80-0.89 mm everywhere).
 # Finished runs are reused (ccnbd gmethod-study), so SEEDS can be raised in steps.
-#   scripts/dem-multires.sh [BUILD_DIR] [OUT_DIR] [SEEDS]      (SEEDS default 36; THREADS=2)
+#   scripts/dem-multires.sh [BUILD_DIR] [OUT_DIR] [SEEDS]      (SEEDS default 60; THREADS=2)
 set -e
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
 out=${2:-$root/out/dem-multires}
-seeds=${3:-36}
+seeds=${3:-60}
 ref=$root/data/reference-kic.csv
 E_GPa=$(awk -F, '$1 == "dem_E_ucs" { print $2 / 1e9 }' "$ref")
 nu=$(awk -F, '$1 == "dem_nu_ucs" { print $2 }' "$ref")
