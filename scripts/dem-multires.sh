@@ -7,6 +7,8 @@
 #            radii: 1.20-1.34 mm in |y| < 14 mm = 11 r, 2.76-3.08 mm outside) against
 #            ccnbd-c8-level1.toml (1.20-1.34 mm everywhere);
 #   with ALL=1 also
+#   level1-ratio15: ccnbd-c8-level1-band14-ratio15.toml (the same band, 1.80-2.01 mm = 1.5 x
+#            outside) against ccnbd-c8-level1.toml;
 #   level1:  ccnbd-c8-level1-band.toml (1.20-1.34 mm in |y| < 6 mm, 1.80-2.01 mm outside)
 #            against ccnbd-c8-level1.toml;
 #   level3:  ccnbd-c8-coarse.toml, the report's scene (0.80-0.89 mm in |y| < 5 mm, 1.20-1.34 mm
@@ -24,6 +26,7 @@ nu=$(awk -F, '$1 == "dem_nu_ucs" { print $2 }' "$ref")
 s=$root/data/scenes
 pairs="ccnbd-c8-level1:ccnbd-c8-level1-band-paper:level1-paper"
 if [ "${ALL:-0}" = 1 ]; then
+  pairs="$pairs ccnbd-c8-level1:ccnbd-c8-level1-band14-ratio15:level1-ratio15"
   pairs="$pairs ccnbd-c8-level1:ccnbd-c8-level1-band:level1 ccnbd-c8-level3:ccnbd-c8-coarse:level3"
 fi
 status=0
