@@ -37,13 +37,12 @@ T975_TAIL = [(40, 2.021), (60, 2.000), (120, 1.980), (math.inf, 1.960)]
 
 def t975(df):
     """Two-sided 95 % Student t quantile, degrees of freedom rounded down (conservative)."""
+    if math.isinf(df):  # no spread on either side (compare() returns inf)
+        return T975_TAIL[-1][1]
     k = max(1, int(math.floor(df)))
     if k <= 30:
         return T975[k - 1]
-    for n, t in T975_TAIL:
-        if k <= n:
-            return t
-    return 1.960
+    return next(t for n, t in T975_TAIL if k <= n)  # the last row (inf) takes every finite k
 
 
 def compare(mu, su, nu_, mb, sb, nb, tol):

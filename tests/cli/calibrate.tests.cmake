@@ -26,9 +26,8 @@ ccnbd_cli_test(gmethod_study_not_ccnbd RC 2 OUT "ucs-synthetic.toml: key 'scene.
 # packing's mean P_max or K_IC is shown (95 % interval wholly outside) to differ from the uniform
 # one by more than 2 %. Six seeds cannot show the equivalence: at a seed scatter of 4-6 % the
 # interval is about +-4 % (P_max) and +-7 % (K_IC) wide, so the test catches a band that is off by
-# more than about 6 % (P_max) or 9 % (K_IC); docs/dem-calibration.md Sect. 3 has the 36-seed study
+# more than about 6 % (P_max) or 9 % (K_IC); docs/dem-calibration.md Sect. 3 has the 60-seed studies
 # (scripts/dem-multires.sh).
-find_program(CCNBD_PYTHON3 python3)
 if(CCNBD_PYTHON3)
   add_test(NAME cli.dem_multires_level1
            COMMAND sh -c "rm -rf '${work}/dem_multires_level1' && '$<TARGET_FILE:ccnbd>' gmethod-study \
@@ -39,11 +38,10 @@ if(CCNBD_PYTHON3)
 --decide not-outside")
   set_tests_properties(cli.dem_multires_level1 PROPERTIES TIMEOUT 900
                        PASS_REGULAR_EXPRESSION "check_multires: ok \\(not-outside\\)")
-endif()
-# check-multires.py's verdicts on a prepared table (tests/cli/data/multires_levels.csv, 30 or 3
-# seeds a side): +0.2 % at 30 seeds is shown within 2 %; +10 % is shown outside; +1 % at 3 seeds is
-# unresolved (fails the equivalence, passes not-outside); a missing level exits 2 naming it.
-if(CCNBD_PYTHON3)
+
+  # check-multires.py's verdicts on a prepared table (tests/cli/data/multires_levels.csv, 30 or 3
+  # seeds a side): +0.2 % at 30 seeds is shown within 2 %; +10 % is shown outside; +1 % at 3 seeds
+  # is unresolved (fails the equivalence, passes not-outside); a missing level exits 2 naming it.
   set(multires_table ${CMAKE_CURRENT_SOURCE_DIR}/data/multires_levels.csv)
   function(check_multires_test name regex)
     add_test(NAME cli.check_multires_${name}

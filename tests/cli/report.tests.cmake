@@ -21,7 +21,6 @@ ccnbd_cli_test(report_fixture RC 0
                    --dem-resolution ${report_fx}/study_runs.csv
                    --out ${work}/report_fixture/out)
 set_tests_properties(cli.report_fixture PROPERTIES FIXTURES_SETUP report_fixture)
-find_program(CCNBD_PYTHON3 python3)
 if(CCNBD_PYTHON3)
   add_test(NAME cli.report_fixture_check
            COMMAND ${CCNBD_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_report.py
