@@ -183,7 +183,7 @@ void add_study(CLI::App& app, Common& common)
       ->required()
       ->check(CLI::Range(-0.999, 0.499));
   cmd->add_option("--seeds", a->seeds, "seeds at the coarsest levels")
-      ->check(CLI::Range(1, 100))
+      ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   cmd->add_option("--seeded-levels", a->seeded_levels, "how many of the coarsest levels get --seeds")
       ->check(CLI::Range(0, 100))

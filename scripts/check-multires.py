@@ -28,21 +28,24 @@ import csv
 import math
 import sys
 
-# Two-sided 95 % quantiles of Student's t for 1..30 degrees of freedom, then 40, 60, 120, inf.
+# Two-sided 95 % quantiles of Student's t for 1..30 degrees of freedom, then from 40 to 1000
+# (standard tables) and the normal quantile for infinitely many.
 T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179,
         2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
         2.060, 2.056, 2.052, 2.048, 2.045, 2.042]
-T975_TAIL = [(40, 2.021), (60, 2.000), (120, 1.980), (math.inf, 1.960)]
+T975_TAIL = [(40, 2.021), (50, 2.009), (60, 2.000), (80, 1.990), (100, 1.984), (120, 1.980),
+             (200, 1.972), (500, 1.965), (1000, 1.962)]
 
 
 def t975(df):
-    """Two-sided 95 % Student t quantile, degrees of freedom rounded down (conservative)."""
+    """Two-sided 95 % Student t quantile at the largest tabulated degrees of freedom <= df
+    (never smaller than the exact quantile: the interval errs on the wide side)."""
     if math.isinf(df):  # no spread on either side (compare() returns inf)
-        return T975_TAIL[-1][1]
+        return 1.960
     k = max(1, int(math.floor(df)))
     if k <= 30:
         return T975[k - 1]
-    return next(t for n, t in T975_TAIL if k <= n)  # the last row (inf) takes every finite k
+    return [t for n, t in [(30, T975[-1])] + T975_TAIL if n <= k][-1]
 
 
 def compare(mu, su, nu_, mb, sb, nb, tol):

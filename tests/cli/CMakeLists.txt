@@ -96,8 +96,8 @@ ccnbd_cli_test(ystar_bad_set RC 2 OUT "--set 'n_alpha': expected key=value"
 ccnbd_cli_test(validate_help RC 0 OUT "penny-shaped crack.*--level" CMD validate --help)
 
 # Each part may keep its CLI tests in tests/cli/<part>.tests.cmake (uses ccnbd_cli_test above).
-# python3 runs the checkers of some parts (check_report.py, scripts/check-multires.py); the
-# tests that need it are left out where it is missing.
+# python3 runs the checkers of some parts (check_report.py, scripts/check-multires.py, the ystar
+# MPI comparison); the tests that need it are left out where it is missing.
 find_program(CCNBD_PYTHON3 python3)
 file(GLOB cli_test_parts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.tests.cmake)
 foreach(part ${cli_test_parts})

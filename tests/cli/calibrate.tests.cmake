@@ -20,21 +20,22 @@ ccnbd_cli_test(gmethod_study_not_ccnbd RC 2 OUT "ucs-synthetic.toml: key 'scene.
                    --out ${work}/gmethod_study_not_ccnbd/out)
 
 # The multi-resolution packing against the uniform one at level 1 (issue 5): six seeds each of
-# ccnbd-c8-level1-band-paper.toml (the paper band's design in fine radii: band 11 r, outer radii
-# 2.3 x) and the uniform ccnbd-c8-level1.toml, to 75 % post-peak with the G-method (about 5 min
-# on 2 threads), then scripts/check-multires.py --decide not-outside: it fails when the band
-# packing's mean P_max or K_IC is shown (95 % interval wholly outside) to differ from the uniform
-# one by more than 2 %. Six seeds cannot show the equivalence: at a seed scatter of 4-6 % the
-# interval is about +-4 % (P_max) and +-7 % (K_IC) wide, so the test catches a band that is off by
-# more than about 6 % (P_max) or 9 % (K_IC); docs/dem-calibration.md Sect. 3 has the 60-seed studies
+# ccnbd-c8-level1-band14-ratio15.toml (band 11 fine radii, outer radii 1.5 x: the design that the
+# study in docs/dem-calibration.md Sect. 3 compares at 220 seeds a side) and the uniform
+# ccnbd-c8-level1.toml, to 75 % post-peak with the G-method (about 5 min on 2 threads), then
+# scripts/check-multires.py --decide not-outside: it fails when the band packing's mean P_max or
+# K_IC is shown (95 % interval wholly outside) to differ from the uniform one by more than 2 %.
+# Six seeds cannot show the equivalence: at a seed scatter of 5-7 % the interval is about +-7 %
+# wide (seeds 8-13: P_max -8.2 ... +6.7 %, K_IC -11.4 ... +1.6 %), so the test catches a band
+# that is off by more than about 9 %; the equivalence itself is the study's
 # (scripts/dem-multires.sh).
 if(CCNBD_PYTHON3)
   add_test(NAME cli.dem_multires_level1
            COMMAND sh -c "rm -rf '${work}/dem_multires_level1' && '$<TARGET_FILE:ccnbd>' gmethod-study \
-'${data}/scenes/ccnbd-c8-level1.toml' '${data}/scenes/ccnbd-c8-level1-band-paper.toml' \
+'${data}/scenes/ccnbd-c8-level1.toml' '${data}/scenes/ccnbd-c8-level1-band14-ratio15.toml' \
 --out '${work}/dem_multires_level1' --E 3.66 --nu 0.28 --seeds 6 --seeded-levels 2 --threads 2 --quiet \
 && '${CCNBD_PYTHON3}' '${PROJECT_SOURCE_DIR}/scripts/check-multires.py' \
-'${work}/dem_multires_level1/study_levels.csv' ccnbd-c8-level1 ccnbd-c8-level1-band-paper \
+'${work}/dem_multires_level1/study_levels.csv' ccnbd-c8-level1 ccnbd-c8-level1-band14-ratio15 \
 --decide not-outside")
   set_tests_properties(cli.dem_multires_level1 PROPERTIES TIMEOUT 900
                        PASS_REGULAR_EXPRESSION "check_multires: ok \\(not-outside\\)")
@@ -52,7 +53,7 @@ if(CCNBD_PYTHON3)
                       "P_max: .*difference \\+0\\.20 % .*: within.*K_IC: .*within.*check_multires: ok \\(equivalence\\)"
                       uniform same)
   check_multires_test(outside
-                      "check_multires: FAILED \\(not-outside\\): P_max outside \\(\\+8\\.97 .* \\+11\\.03 %\\)"
+                      "check_multires: FAILED \\(not-outside\\): P_max outside \\(\\+8\\.96 .* \\+11\\.04 %\\)"
                       uniform off --decide not-outside)
   check_multires_test(unresolved "check_multires: FAILED \\(equivalence\\): P_max unresolved" uniform few)
   check_multires_test(unresolved_not_outside "unresolved.*check_multires: ok \\(not-outside\\)"

@@ -1,7 +1,7 @@
 # ccnbd ystar under mpirun: the alpha-parallel mode (each rank solves whole crack lengths) gives
 # the 1-rank curve exactly (each solve is the same 1-rank solve). Coarse mesh, 2 crack lengths.
 find_program(CCNBD_MPIRUN NAMES mpirun mpiexec)
-if(CCNBD_MPIRUN)
+if(CCNBD_MPIRUN AND CCNBD_PYTHON3)
   set(ys_args -q ystar -s ${data}/dazhou-ccnbd.csv --specimen C-8 --no-vtu
       --set ystar.n_alpha=2 --set ystar.alpha_min=0.5 --set ystar.alpha_max=0.56
       --set mesh.h_front=1.2e-3 --set mesh.h_global=8e-3)
@@ -11,7 +11,7 @@ if(CCNBD_MPIRUN)
 $<TARGET_FILE:ccnbd> ${ys_line} -o ${work}/ystar_mpi/np1; \
 ${CCNBD_MPIRUN} --allow-run-as-root --oversubscribe -np 2 $<TARGET_FILE:ccnbd> ${ys_line} \
 --set ystar.mpi_mode=alphas -o ${work}/ystar_mpi/np2; \
-python3 -c \"import json,sys; a=json.load(open('${work}/ystar_mpi/np1/ystar.json')); \
+${CCNBD_PYTHON3} -c \"import json,sys; a=json.load(open('${work}/ystar_mpi/np1/ystar.json')); \
 b=json.load(open('${work}/ystar_mpi/np2/ystar.json')); \
 assert b['mpi_mode']=='alphas' and b['mpi_ranks']==2, b['mpi_mode']; \
 d=[abs(p['Y_energy']/q['Y_energy']-1) for p,q in zip(a['curve'],b['curve'])]; \
