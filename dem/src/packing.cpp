@@ -170,30 +170,48 @@ ParticleStore pack(const Shape& shape, const PackingOptions& opt, PackingStats* 
     throw std::invalid_argument("pack: need 0 < coarse_radius_min <= coarse_radius_max");
   if (multi && opt.band_half_width >= shape.radius)
     throw std::invalid_argument("pack: band_half_width must be below the shape radius");
+  const bool graded = multi && opt.transition_half_width > 0;
+  if (opt.transition_half_width > 0 && !multi)
+    throw std::invalid_argument("pack: transition_half_width needs band_half_width > 0");
+  if (graded &&
+      (!(opt.transition_radius_min > 0) || opt.transition_radius_max < opt.transition_radius_min))
+    throw std::invalid_argument("pack: need 0 < transition_radius_min <= transition_radius_max");
+  if (graded && !(opt.transition_half_width > opt.band_half_width &&
+                  opt.transition_half_width < shape.radius))
+    throw std::invalid_argument(
+        "pack: transition_half_width must lie between band_half_width and the shape radius");
   Random              rng(opt.seed);
   const double        V = shape.volume();
   std::vector<double> radius;
   double              vol = 0;
-  // Fine radii for the band (the whole shape when uniform), then coarse radii for the rest.
-  const double V_fine = multi ? band_volume(shape, opt.band_half_width) : V;
-  while (vol < opt.solid_fraction * V_fine)
+  // Fine radii for the band (the whole shape when uniform), then the transition radii for the
+  // zone up to transition_half_width (graded band), then coarse radii for the rest; each zone
+  // to the target solid fraction of the volume up to its outer edge.
+  const auto fill = [&](double rmin, double rmax, double volume)
   {
-    const double r = opt.radius_min + (opt.radius_max - opt.radius_min) * rng.uniform();
-    radius.push_back(r);
-    vol += 4.0 / 3.0 * M_PI * r * r * r;
-  }
-  const long n_fine = static_cast<long>(radius.size());
-  if (multi)
-    while (vol < opt.solid_fraction * V)
+    while (vol < opt.solid_fraction * volume)
     {
-      const double r =
-          opt.coarse_radius_min + (opt.coarse_radius_max - opt.coarse_radius_min) * rng.uniform();
+      const double r = rmin + (rmax - rmin) * rng.uniform();
       radius.push_back(r);
       vol += 4.0 / 3.0 * M_PI * r * r * r;
     }
-  const long n = static_cast<long>(radius.size());
-  // Random centres inside the shape (fine ones in the band, coarse ones outside it) for radii
-  // scaled by s0.
+    return static_cast<long>(radius.size());
+  };
+  const long n_fine =
+      fill(opt.radius_min, opt.radius_max, multi ? band_volume(shape, opt.band_half_width) : V);
+  const long n_mid = graded ? fill(opt.transition_radius_min,
+                                   opt.transition_radius_max,
+                                   band_volume(shape, opt.transition_half_width))
+                            : n_fine;
+  const long n     = multi ? fill(opt.coarse_radius_min, opt.coarse_radius_max, V) : n_fine;
+  // Random centres inside the shape, each in its own zone (0 band, 1 transition, 2 the rest),
+  // for radii scaled by s0.
+  const auto zone_of_index = [&](long i) { return i < n_fine ? 0 : i < n_mid ? 1 : 2; };
+  const auto zone_of_y     = [&](double y)
+  {
+    const double a = std::fabs(y);
+    return a < opt.band_half_width ? 0 : graded && a < opt.transition_half_width ? 1 : 2;
+  };
   double            s  = 0.5;
   const Vec3        lo = shape.lo(), hi = shape.hi();
   std::vector<Vec3> pos(n), next(n);
@@ -203,7 +221,7 @@ ParticleStore pack(const Shape& shape, const PackingOptions& opt, PackingStats* 
       const Vec3 p{lo.x + (hi.x - lo.x) * rng.uniform(),
                    lo.y + (hi.y - lo.y) * rng.uniform(),
                    lo.z + (hi.z - lo.z) * rng.uniform()};
-      if (multi && (std::fabs(p.y) < opt.band_half_width) != (i < n_fine))
+      if (multi && zone_of_y(p.y) != zone_of_index(i))
         continue;
       const Vec3 q = shape.project(p, s * radius[i]);
       if (q.x == p.x && q.y == p.y && q.z == p.z)
@@ -258,7 +276,8 @@ ParticleStore pack(const Shape& shape, const PackingOptions& opt, PackingStats* 
     stats->max_overlap    = last / opt.radius_min;
     stats->iterations     = it;
     stats->particles      = n;
-    stats->coarse_particles = n - n_fine;
+    stats->coarse_particles     = n - n_mid;
+    stats->transition_particles = n_mid - n_fine;
   }
   return p;
 }

@@ -72,6 +72,22 @@ ParameterSet scene_parameters()
                  Range::closed(0.0, 1.0),
                  "m",
                  "largest radius outside the band (>= coarse_radius_min)");
+  p.declare_real("packing.transition_half_width",
+                 0.0,
+                 Range::closed(0.0, 1.0),
+                 "m",
+                 "graded band: packing.transition_radius_min/max where band_half_width <= |y| < "
+                 "this half-width, the coarse radii only beyond it; 0: no transition zone");
+  p.declare_real("packing.transition_radius_min",
+                 0.0,
+                 Range::closed(0.0, 1.0),
+                 "m",
+                 "smallest radius of the transition zone (needed when transition_half_width > 0)");
+  p.declare_real("packing.transition_radius_max",
+                 0.0,
+                 Range::closed(0.0, 1.0),
+                 "m",
+                 "largest radius of the transition zone (>= transition_radius_min)");
   p.declare_real("packing.bond_gap",
                  0.05,
                  Range::closed(0.0, 1.0),
@@ -272,11 +288,37 @@ Scene read_scene(const std::string& path)
       throw InputError(path + ": key 'packing.band_half_width': value " +
                        num(p.real("packing.band_half_width")) + " m (valid range (0, " + num(s.R) +
                        ") m: inside the specimen radius)");
+    const double th = p.real("packing.transition_half_width");
+    if (th > 0)
+    {
+      const double tmin = p.real("packing.transition_radius_min"),
+                   tmax = p.real("packing.transition_radius_max");
+      if (!(tmin > 0) || tmax < tmin)
+        throw InputError(
+            path +
+            ": keys 'packing.transition_radius_min'/'packing.transition_radius_max': values " +
+            num(tmin) + ", " + num(tmax) +
+            " m (valid: 0 < transition_radius_min <= transition_radius_max when "
+            "packing.transition_half_width > 0)");
+      if (!(th > p.real("packing.band_half_width") && th < s.R))
+        throw InputError(path + ": key 'packing.transition_half_width': value " + num(th) +
+                         " m (valid range (" + num(p.real("packing.band_half_width")) + ", " +
+                         num(s.R) +
+                         ") m: between packing.band_half_width and the specimen radius)");
+      if (tmax * 6 > std::min(s.R, s.B))
+        throw InputError(path + ": key 'packing.transition_radius_max': value " + num(tmax) +
+                         " m is too large for the specimen (valid range (0, " +
+                         num(std::min(s.R, s.B) / 6) + "] m)");
+    }
     if (cmax * 6 > std::min(s.R, s.B))
       throw InputError(path + ": key 'packing.coarse_radius_max': value " + num(cmax) +
                        " m is too large for the specimen (valid range (0, " +
                        num(std::min(s.R, s.B) / 6) + "] m)");
   }
+  else if (p.real("packing.transition_half_width") > 0)
+    throw InputError(path + ": key 'packing.transition_half_width': value " +
+                     num(p.real("packing.transition_half_width")) +
+                     " m needs a band (valid: 0 when packing.band_half_width = 0)");
   if (s.material.radius_max * 6 > std::min(s.R, s.B))
     throw InputError(path + ": key 'particle.radius_max': value " + num(s.material.radius_max) +
                      " m is too large for the specimen (valid range (0, " +
@@ -306,6 +348,9 @@ Specimen3D build_specimen(const Scene& scene, int threads)
   po.band_half_width   = p.real("packing.band_half_width");
   po.coarse_radius_min = p.real("packing.coarse_radius_min");
   po.coarse_radius_max = p.real("packing.coarse_radius_max");
+  po.transition_half_width = p.real("packing.transition_half_width");
+  po.transition_radius_min = p.real("packing.transition_radius_min");
+  po.transition_radius_max = p.real("packing.transition_radius_max");
   ParticleStore all = pack(shape, po, &out.packing);
   if (out.packing.max_overlap > 10 * po.tolerance)
     log::warning("dem packing: relaxation left overlaps up to " + num(out.packing.max_overlap) +

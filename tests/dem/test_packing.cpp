@@ -170,3 +170,90 @@ TEST(DemPacking, MultiResolutionBand)
   bad.band_half_width = 8e-3;
   EXPECT_THROW(pack(disc, bad), std::invalid_argument);
 }
+
+TEST(DemPacking, GradedBandPutsEachRadiusRangeInItsZone)
+{
+  // Fine radii in |y| < 2 mm, transition radii (1.3 x) in 2 <= |y| < 4.5 mm, coarse radii
+  // (1.7 x) beyond: each zone filled to the target fraction of its own volume, each range stays
+  // in its zone after relaxation, the same for 1 and 2 threads; transition_half_width = 0 gives
+  // the two-zone packing bit for bit.
+  const Shape disc{Shape::Axis::z, 8e-3, 3e-3};
+  auto        o           = small_disc_options();
+  o.solid_fraction        = 0.57;
+  o.max_iterations        = 2000;
+  o.threads               = 1;
+  o.band_half_width       = 2e-3;
+  o.coarse_radius_min     = 0.60e-3;
+  o.coarse_radius_max     = 0.65e-3;
+  o.transition_half_width = 4.5e-3;
+  o.transition_radius_min = 0.46e-3;
+  o.transition_radius_max = 0.50e-3;
+  PackingStats st;
+  const auto   a = pack(disc, o, &st);
+  std::cout << "graded band: " << st.particles << " particles (" << st.transition_particles
+            << " transition, " << st.coarse_particles << " coarse), solid fraction "
+            << st.solid_fraction << ", max overlap/rmin " << st.max_overlap << "\n";
+  EXPECT_GE(st.solid_fraction, 0.57);
+  EXPECT_LT(st.max_overlap, 0.25); // short budget: three radius ranges relax more slowly (0.17)
+  ASSERT_GT(st.transition_particles, 0);
+  ASSERT_GT(st.coarse_particles, 0);
+  // Relaxation moves particles across the zone edges (radii only 1.3 x apart swap places
+  // easily: a zone 5 transition diameters wide loses up to a quarter of its centres to its
+  // neighbours), but few particles lie wholly inside a zone of smaller radii.
+  double v[3] = {0, 0, 0};
+  long   n[3] = {0, 0, 0}, home[3] = {0, 0, 0}, inside[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < a.size(); ++i)
+  {
+    const double r = a.radius[i], y = std::fabs(a.pos[i].y);
+    const int    k = r <= o.radius_max ? 0 : r <= o.transition_radius_max ? 1 : 2;
+    const int    z = y < o.band_half_width ? 0 : y < o.transition_half_width ? 1 : 2;
+    v[k] += 4.0 / 3.0 * M_PI * r * r * r;
+    ++n[k];
+    home[k] += z == k;
+    inside[k] += k == 1 ? y < o.band_half_width - r : k == 2 ? y < o.transition_half_width - r : 0;
+  }
+  std::cout << "in their zone: fine " << home[0] << "/" << n[0] << ", transition " << home[1] << "/"
+            << n[1] << ", coarse " << home[2] << "/" << n[2]
+            << "; wholly inside a finer zone: " << inside[1] << " transition, " << inside[2]
+            << " coarse\n";
+  EXPECT_EQ(n[1], st.transition_particles);
+  EXPECT_EQ(n[2], st.coarse_particles);
+  const double V0 = band_volume(disc, o.band_half_width);
+  const double V1 = band_volume(disc, o.transition_half_width) - V0;
+  const double V2 = disc.volume() - V0 - V1;
+  EXPECT_NEAR(v[0] / V0, 0.57, 0.01);
+  EXPECT_NEAR(v[1] / V1, 0.57, 0.02);
+  EXPECT_NEAR(v[2] / V2, 0.57, 0.02);
+  EXPECT_GT(home[0], 0.85 * n[0]);
+  EXPECT_GT(home[1], 0.7 * n[1]);
+  EXPECT_GT(home[2], 0.8 * n[2]); // measured: 0.92, 0.80, 0.85 of the centres at home
+  EXPECT_LT(inside[1], 0.05 * n[1] + 1);
+  EXPECT_LT(inside[2], 0.05 * n[2] + 1);
+  o.threads     = 2;
+  const auto a2 = pack(disc, o);
+  ASSERT_EQ(a.size(), a2.size());
+  for (std::size_t i = 0; i < a.size(); ++i)
+    ASSERT_EQ(a.pos[i].y, a2.pos[i].y) << i;
+  // No transition zone: the transition radii are ignored, the two-zone packing is unchanged.
+  auto two = o, off = o;
+  two.transition_half_width = 0;
+  two.transition_radius_min = two.transition_radius_max = 0;
+  off.transition_half_width                             = 0;
+  two.max_iterations = off.max_iterations = 200;
+  const auto p2 = pack(disc, two), p_off = pack(disc, off);
+  ASSERT_EQ(p2.size(), p_off.size());
+  for (std::size_t i = 0; i < p2.size(); ++i)
+    ASSERT_EQ(p2.pos[i].x, p_off.pos[i].x) << i;
+  // Bad zones: transition inside the band or beyond the disc, bad radii, no band at all.
+  auto bad                  = o;
+  bad.transition_half_width = 1.0e-3;
+  EXPECT_THROW(pack(disc, bad), std::invalid_argument);
+  bad.transition_half_width = 8e-3;
+  EXPECT_THROW(pack(disc, bad), std::invalid_argument);
+  bad                       = o;
+  bad.transition_radius_max = 0.4e-3;
+  EXPECT_THROW(pack(disc, bad), std::invalid_argument);
+  bad                 = o;
+  bad.band_half_width = 0;
+  EXPECT_THROW(pack(disc, bad), std::invalid_argument);
+}

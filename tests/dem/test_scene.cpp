@@ -174,6 +174,26 @@ TEST(DemScene, BadScenesGiveClearErrors)
   const std::string m4 =
       message(write_scene("bad4", "[particle]\nradius_min = 1e-3\nradius_max = 1e-3"));
   EXPECT_NE(m4.find("too large"), std::string::npos) << m4;
+  // Graded band: each bad key is named with its value and the valid range.
+  const std::string band = "[packing]\nband_half_width = 1e-3\ncoarse_radius_min = 0.45e-3\n"
+                           "coarse_radius_max = 0.48e-3\n";
+  const std::string m5   = message(write_scene("bad5", "[packing]\ntransition_half_width = 2e-3"));
+  EXPECT_NE(m5.find("'packing.transition_half_width': value 0.002 m needs a band"),
+            std::string::npos)
+      << m5;
+  const std::string m6 =
+      message(write_scene("bad6",
+                          band + "transition_half_width = 0.8e-3\ntransition_radius_min = 0.40e-3\n"
+                                 "transition_radius_max = 0.42e-3"));
+  EXPECT_NE(
+      m6.find("'packing.transition_half_width': value 0.0008 m (valid range (0.001, 0.004) m"),
+      std::string::npos)
+      << m6;
+  const std::string m7 = message(write_scene("bad7", band + "transition_half_width = 2e-3"));
+  EXPECT_NE(
+      m7.find("'packing.transition_radius_min'/'packing.transition_radius_max': values 0, 0 m"),
+      std::string::npos)
+      << m7;
 }
 
 TEST(DemScene, UnstableTimeStepStopsTheRunWithoutResults)

@@ -55,6 +55,11 @@ struct PackingOptions
   /// fracture runs) and radii [coarse_radius_min, coarse_radius_max] elsewhere. 0: uniform.
   double band_half_width   = 0;
   double coarse_radius_min = 0, coarse_radius_max = 0; ///< [m], used when band_half_width > 0
+  /// Graded band: > band_half_width puts radii [transition_radius_min, transition_radius_max]
+  /// in the zone band_half_width <= |y| < transition_half_width between the band and the coarse
+  /// rest, so that the coarsest particles lie only far from the crack plane. 0: no such zone.
+  double transition_half_width = 0;
+  double transition_radius_min = 0, transition_radius_max = 0; ///< [m]
 };
 
 /// Volume of the shape within |y| < h (y is a radial coordinate for both axes): a circular
@@ -68,13 +73,16 @@ struct PackingStats
   long   iterations     = 0;
   long   particles      = 0;
   long   coarse_particles = 0; ///< drawn from the coarse radii (multi-resolution packing)
+  long   transition_particles = 0; ///< drawn from the transition radii (graded band)
 };
 
 /// Places radii uniform in [r_min, r_max] at random and grows them to the target solid fraction,
 /// removing overlaps after each growth step (FIRE relaxation, docs/dem-model.md Eq. 22). With a
 /// band (multi-resolution), the fine radii fill the band and the coarse radii the rest to the
-/// same solid fraction; each particle starts at a random centre in its own region and moves
-/// freely during relaxation. Throws std::invalid_argument on radii that are not 0 < min <= max.
+/// same solid fraction (with a transition zone: fine, transition and coarse radii, each zone to
+/// the solid fraction of its own volume); each particle starts at a random centre in its own
+/// zone and moves freely during relaxation. Throws std::invalid_argument on radii that are not
+/// 0 < min <= max and on zones that do not nest inside the shape.
 ParticleStore pack(const Shape& shape, const PackingOptions& opt, PackingStats* stats = nullptr);
 
 /// True when the point lies in the saw kerf of the chevron notch: |y| < w/2 and inside a saw
