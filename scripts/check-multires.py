@@ -3,6 +3,7 @@
 
     scripts/check-multires.py STUDY_LEVELS_CSV UNIFORM_LEVEL BAND_LEVEL
                               [--tolerance 0.02] [--decide equivalence|not-outside]
+    scripts/check-multires.py STUDY_RUNS_CSV UNIFORM_LEVEL BAND_LEVEL [--trim 0.2] [...]
 
 Reads the `study_levels.csv` of a `ccnbd gmethod-study` that ran both scenes (seeds drawn
 independently on each side) and compares the band packing's mean P_max and mean K_IC (plane
@@ -15,6 +16,12 @@ the Welch-Satterthwaite degrees of freedom). Each quantity gets one verdict:
     outside  the whole interval lies beyond +-tolerance: a difference larger than the tolerance
              shown;
     unresolved  neither: the seeds cannot decide at this scatter.
+
+Given the `study_runs.csv` instead (one row per run), the same test runs on trimmed means
+(Yuen 1974: the --trim fraction of the runs cut from each tail, winsorized variances, Welch's
+degrees of freedom from the runs kept): robust against the rare run whose G-method fit fails
+(a K_IC two or three times off). --trim 0 (default) gives the test on plain means, the same as
+the levels table.
 
 --decide equivalence (default): exit 0 only when both are "within" (the claim "within 2 %").
 --decide not-outside: exit 0 unless one is "outside" (a regression check with few seeds: it
@@ -69,6 +76,82 @@ def compare(mu, su, nu_, mb, sb, nb, tol):
     return rel, se, df, lo, hi, verdict
 
 
+def yuen(xu, xb, trim, tol):
+    """compare() on trimmed means (Yuen 1974); trim = 0 is Welch on the plain means."""
+    def stats(x):
+        x = sorted(x)
+        n = len(x)
+        g = int(math.floor(trim * n))
+        h = n - 2 * g
+        kept = x[g:n - g]
+        tm = sum(kept) / h
+        w = [min(max(v, x[g]), x[n - 1 - g]) for v in x]  # winsorized sample
+        wm = sum(w) / n
+        sw2 = sum((v - wm) ** 2 for v in w) / (n - 1) if n > 1 else 0.0
+        d = (n - 1) * sw2 / (h * (h - 1)) if h > 1 else 0.0
+        return tm, d, h
+    mu, du, hu = stats(xu)
+    mb, db, hb = stats(xb)
+    rel = (mb - mu) / mu
+    se = math.sqrt(du + db) / abs(mu)
+    den = (du * du / (hu - 1) if hu > 1 else 0) + (db * db / (hb - 1) if hb > 1 else 0)
+    df = (du + db) ** 2 / den if den > 0 else math.inf
+    half = t975(df) * se
+    lo, hi = rel - half, rel + half
+    if -tol <= lo and hi <= tol:
+        verdict = "within"
+    elif lo > tol or hi < -tol:
+        verdict = "outside"
+    else:
+        verdict = "unresolved"
+    return mu, mb, hu, hb, rel, se, df, lo, hi, verdict
+
+
+def main_runs(a, table):
+    """The test on a runs table (one row per run): trimmed means, Yuen's interval."""
+    runs = {}
+    for r in table:
+        runs.setdefault(r["level"], []).append(r)
+    for name in (a.uniform, a.band):
+        if name not in runs:
+            print(f"check_multires: {a.levels_csv}: no level '{name}' (levels: {', '.join(runs)})",
+                  file=sys.stderr)
+            return 2
+        if len(runs[name]) < 2:
+            print(f"check_multires: {a.levels_csv}: level '{name}' has {len(runs[name])} run "
+                  f"(need at least 2 for a spread)", file=sys.stderr)
+            return 2
+    how = f"{100 * a.trim:.0f} % trimmed means (Yuen)" if a.trim > 0 else "means"
+    failed = []
+    for label, key, unit, scale in (("P_max", "peak_force_N", "N", 1.0),
+                                    ("K_IC", "kic_plane_strain_Pa_sqrt_m", "MPa m^0.5", 1e-6)):
+        try:
+            xu = [float(r[key]) for r in runs[a.uniform]]
+            xb = [float(r[key]) for r in runs[a.band]]
+        except (KeyError, ValueError) as e:
+            print(f"check_multires: {a.levels_csv}: column {e} missing or not a number",
+                  file=sys.stderr)
+            return 2
+        mu, mb, hu, hb, rel, se, df, lo, hi, verdict = yuen(xu, xb, a.trim, a.tolerance)
+        if not mu > 0:
+            print(f"check_multires: {a.levels_csv}: {label}: uniform mean {mu} (need > 0)",
+                  file=sys.stderr)
+            return 2
+        print(f"{label} ({how}): uniform {mu * scale:.4g} {unit} (n {len(xu)}, {hu} kept), "
+              f"band {mb * scale:.4g} {unit} (n {len(xb)}, {hb} kept), "
+              f"difference {100 * rel:+.2f} % (standard error {100 * se:.2f} %, "
+              f"95 % interval {100 * lo:+.2f} … {100 * hi:+.2f} %, df {df:.1f}): {verdict} "
+              f"+-{100 * a.tolerance:.1f} %")
+        if verdict == "outside" or (a.decide == "equivalence" and verdict != "within"):
+            failed.append(f"{label} {verdict} ({100 * lo:+.2f} … {100 * hi:+.2f} %)")
+    if failed:
+        print("check_multires: FAILED (" + a.decide + "): " + ", ".join(failed) +
+              f", tolerance {100 * a.tolerance:.1f} %")
+        return 1
+    print("check_multires: ok (" + a.decide + ")")
+    return 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("levels_csv")
@@ -79,13 +162,26 @@ def main():
     ap.add_argument("--decide", choices=("equivalence", "not-outside"), default="equivalence",
                     help="equivalence: pass only when shown within the tolerance (default); "
                          "not-outside: fail only when shown outside it")
+    ap.add_argument("--trim", type=float, default=0.0,
+                    help="with a runs table: fraction of the runs cut from each tail "
+                         "(Yuen's trimmed means; default 0 = plain means)")
     a = ap.parse_args()
     if not 0 < a.tolerance < 1:
         print(f"check_multires: --tolerance {a.tolerance} is out of range (0, 1)", file=sys.stderr)
         return 2
+    if not 0 <= a.trim < 0.5:
+        print(f"check_multires: --trim {a.trim} is out of range [0, 0.5)", file=sys.stderr)
+        return 2
     try:
         with open(a.levels_csv, newline="") as f:
-            rows = {r["level"]: r for r in csv.DictReader(f)}
+            table = list(csv.DictReader(f))
+        if table and "seed" in table[0]:
+            return main_runs(a, table)
+        if a.trim > 0:
+            print(f"check_multires: --trim needs a runs table (a 'seed' column); "
+                  f"{a.levels_csv} is a levels table", file=sys.stderr)
+            return 2
+        rows = {r["level"]: r for r in table}
     except (OSError, KeyError, csv.Error) as e:
         print(f"check_multires: {a.levels_csv}: {e}", file=sys.stderr)
         return 2

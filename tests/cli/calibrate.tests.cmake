@@ -43,21 +43,36 @@ if(CCNBD_PYTHON3)
   # check-multires.py's verdicts on a prepared table (tests/cli/data/multires_levels.csv, 30 or 3
   # seeds a side): +0.2 % at 30 seeds is shown within 2 %; +10 % is shown outside; +1 % at 3 seeds
   # is unresolved (fails the equivalence, passes not-outside); a missing level exits 2 naming it.
+  # On a runs table (tests/cli/data/multires_runs.csv: ten made-up runs a side, the uniform side
+  # with one K_IC twice the others, as a failed G-method fit gives) the plain means leave K_IC
+  # unresolved (-8.89 %, interval -29.5 ... +11.7 %); 20 % trimmed means (Yuen) cut the outlier:
+  # +0.12 %, -0.61 ... +0.86 % (by hand: trimmed means 800 and 801 kPa m^0.5, winsorized
+  # variances 11.6 (kPa m^0.5)^2, df 10, t 2.228); --trim on a levels table is an error.
   set(multires_table ${CMAKE_CURRENT_SOURCE_DIR}/data/multires_levels.csv)
-  function(check_multires_test name regex)
+  set(multires_runs ${CMAKE_CURRENT_SOURCE_DIR}/data/multires_runs.csv)
+  function(check_multires_test name regex table)
     add_test(NAME cli.check_multires_${name}
-             COMMAND ${CCNBD_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-multires.py ${multires_table} ${ARGN})
+             COMMAND ${CCNBD_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-multires.py ${table} ${ARGN})
     set_tests_properties(cli.check_multires_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
   endfunction()
   check_multires_test(within
                       "P_max: .*difference \\+0\\.20 % .*: within.*K_IC: .*within.*check_multires: ok \\(equivalence\\)"
-                      uniform same)
+                      ${multires_table} uniform same)
   check_multires_test(outside
                       "check_multires: FAILED \\(not-outside\\): P_max outside \\(\\+8\\.96 .* \\+11\\.04 %\\)"
-                      uniform off --decide not-outside)
-  check_multires_test(unresolved "check_multires: FAILED \\(equivalence\\): P_max unresolved" uniform few)
+                      ${multires_table} uniform off --decide not-outside)
+  check_multires_test(unresolved "check_multires: FAILED \\(equivalence\\): P_max unresolved" ${multires_table}
+                      uniform few)
   check_multires_test(unresolved_not_outside "unresolved.*check_multires: ok \\(not-outside\\)"
-                      uniform few --decide not-outside)
+                      ${multires_table} uniform few --decide not-outside)
   check_multires_test(no_level "multires_levels.csv: no level 'band' \\(levels: uniform, same, off, few\\)"
-                      uniform band)
+                      ${multires_table} uniform band)
+  check_multires_test(runs_means
+                      "K_IC \\(means\\): .*difference -8\\.89 % .*check_multires: FAILED \\(equivalence\\): K_IC unresolved"
+                      ${multires_runs} uniform band)
+  check_multires_test(runs_trimmed
+                      "K_IC \\(20 % trimmed means \\(Yuen\\)\\): .*\\(n 10, 6 kept\\).*difference \\+0\\.12 % .*interval -0\\.61 .* \\+0\\.86 %, df 10\\.0\\).*check_multires: ok \\(equivalence\\)"
+                      ${multires_runs} uniform band --trim 0.2)
+  check_multires_test(trim_needs_runs "--trim needs a runs table .*multires_levels.csv is a levels table"
+                      ${multires_table} uniform same --trim 0.2)
 endif()
