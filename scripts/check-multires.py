@@ -55,16 +55,13 @@ def t975(df):
     return [t for n, t in [(30, T975[-1])] + T975_TAIL if n <= k][-1]
 
 
-def compare(mu, su, nu_, mb, sb, nb, tol):
-    """Relative difference (mb - mu) / mu, its standard error, the interval and the verdict."""
+def welch(mu, vu, ku, mb, vb, kb, tol):
+    """Relative difference (mb - mu) / mu of two estimates with variances vu, vb from ku, kb
+    values, its standard error, Welch-Satterthwaite degrees of freedom, 95 % interval, verdict."""
     rel = (mb - mu) / mu
-    vu, vb = su * su / nu_, sb * sb / nb
     se = math.sqrt(vu + vb) / abs(mu)
-    if vu + vb > 0:
-        den = (vu * vu / (nu_ - 1) if nu_ > 1 else 0) + (vb * vb / (nb - 1) if nb > 1 else 0)
-        df = (vu + vb) ** 2 / den if den > 0 else math.inf
-    else:
-        df = math.inf
+    den = (vu * vu / (ku - 1) if ku > 1 else 0) + (vb * vb / (kb - 1) if kb > 1 else 0)
+    df = (vu + vb) ** 2 / den if den > 0 else math.inf  # no spread on either side: inf
     half = t975(df) * se
     lo, hi = rel - half, rel + half
     if -tol <= lo and hi <= tol:
@@ -76,6 +73,11 @@ def compare(mu, su, nu_, mb, sb, nb, tol):
     return rel, se, df, lo, hi, verdict
 
 
+def compare(mu, su, nu_, mb, sb, nb, tol):
+    """Welch's test on the means mu, mb with seed spreads su, sb of nu_, nb runs."""
+    return welch(mu, su * su / nu_, nu_, mb, sb * sb / nb, nb, tol)
+
+
 def yuen(xu, xb, trim, tol):
     """compare() on trimmed means (Yuen 1974); trim = 0 is Welch on the plain means."""
     def stats(x):
@@ -83,8 +85,7 @@ def yuen(xu, xb, trim, tol):
         n = len(x)
         g = int(math.floor(trim * n))
         h = n - 2 * g
-        kept = x[g:n - g]
-        tm = sum(kept) / h
+        tm = sum(x[g:n - g]) / h
         w = [min(max(v, x[g]), x[n - 1 - g]) for v in x]  # winsorized sample
         wm = sum(w) / n
         sw2 = sum((v - wm) ** 2 for v in w) / (n - 1) if n > 1 else 0.0
@@ -92,19 +93,7 @@ def yuen(xu, xb, trim, tol):
         return tm, d, h
     mu, du, hu = stats(xu)
     mb, db, hb = stats(xb)
-    rel = (mb - mu) / mu
-    se = math.sqrt(du + db) / abs(mu)
-    den = (du * du / (hu - 1) if hu > 1 else 0) + (db * db / (hb - 1) if hb > 1 else 0)
-    df = (du + db) ** 2 / den if den > 0 else math.inf
-    half = t975(df) * se
-    lo, hi = rel - half, rel + half
-    if -tol <= lo and hi <= tol:
-        verdict = "within"
-    elif lo > tol or hi < -tol:
-        verdict = "outside"
-    else:
-        verdict = "unresolved"
-    return mu, mb, hu, hb, rel, se, df, lo, hi, verdict
+    return (mu, mb, hu, hb) + welch(mu, du, hu, mb, db, hb, tol)
 
 
 def main_runs(a, table):
