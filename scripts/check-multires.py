@@ -96,6 +96,16 @@ def yuen(xu, xb, trim, tol):
     return (mu, mb, hu, hb) + welch(mu, du, hu, mb, db, hb, tol)
 
 
+def finish(a, failed):
+    """The closing line and the exit status: 1 when a quantity failed the --decide rule."""
+    if failed:
+        print("check_multires: FAILED (" + a.decide + "): " + ", ".join(failed) +
+              f", tolerance {100 * a.tolerance:.1f} %")
+        return 1
+    print("check_multires: ok (" + a.decide + ")")
+    return 0
+
+
 def main_runs(a, table):
     """The test on a runs table (one row per run): trimmed means, Yuen's interval."""
     runs = {}
@@ -133,12 +143,7 @@ def main_runs(a, table):
               f"+-{100 * a.tolerance:.1f} %")
         if verdict == "outside" or (a.decide == "equivalence" and verdict != "within"):
             failed.append(f"{label} {verdict} ({100 * lo:+.2f} … {100 * hi:+.2f} %)")
-    if failed:
-        print("check_multires: FAILED (" + a.decide + "): " + ", ".join(failed) +
-              f", tolerance {100 * a.tolerance:.1f} %")
-        return 1
-    print("check_multires: ok (" + a.decide + ")")
-    return 0
+    return finish(a, failed)
 
 
 def main():
@@ -208,12 +213,7 @@ def main():
     print(f"band particles {float(b['particles']):.0f} against {float(u['particles']):.0f} "
           f"({float(b['particles']) / float(u['particles']):.2f} x), wall per run "
           f"{float(b['wall_mean_s']):.1f} s against {float(u['wall_mean_s']):.1f} s")
-    if failed:
-        print("check_multires: FAILED (" + a.decide + "): " + ", ".join(failed) +
-              f", tolerance {100 * a.tolerance:.1f} %")
-        return 1
-    print("check_multires: ok (" + a.decide + ")")
-    return 0
+    return finish(a, failed)
 
 
 if __name__ == "__main__":
