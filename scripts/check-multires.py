@@ -47,7 +47,7 @@ T975_TAIL = [(40, 2.021), (50, 2.009), (60, 2.000), (80, 1.990), (100, 1.984), (
 def t975(df):
     """Two-sided 95 % Student t quantile at the largest tabulated degrees of freedom <= df
     (never smaller than the exact quantile: the interval errs on the wide side)."""
-    if math.isinf(df):  # no spread on either side (compare() returns inf)
+    if math.isinf(df):  # no spread on either side (welch() returns inf)
         return 1.960
     k = max(1, int(math.floor(df)))
     if k <= 30:
@@ -78,26 +78,34 @@ def compare(mu, su, nu_, mb, sb, nb, tol):
     return welch(mu, su * su / nu_, nu_, mb, sb * sb / nb, nb, tol)
 
 
-def yuen(xu, xb, trim, tol):
-    """compare() on trimmed means (Yuen 1974); trim = 0 is Welch on the plain means."""
-    def stats(x):
-        x = sorted(x)
-        n = len(x)
-        g = int(math.floor(trim * n))
-        h = n - 2 * g
-        tm = sum(x[g:n - g]) / h
-        w = [min(max(v, x[g]), x[n - 1 - g]) for v in x]  # winsorized sample
-        wm = sum(w) / n
-        sw2 = sum((v - wm) ** 2 for v in w) / (n - 1) if n > 1 else 0.0
-        d = (n - 1) * sw2 / (h * (h - 1)) if h > 1 else 0.0
-        return tm, d, h
-    mu, du, hu = stats(xu)
-    mb, db, hb = stats(xb)
-    return (mu, mb, hu, hb) + welch(mu, du, hu, mb, db, hb, tol)
+def trimmed(x, trim):
+    """Yuen's (1974) trimmed mean of x, the variance of it from the winsorized sample, and the
+    number of values kept; trim = 0 gives the plain mean and s^2 / n."""
+    x = sorted(x)
+    n = len(x)
+    g = int(math.floor(trim * n))
+    h = n - 2 * g
+    tm = sum(x[g:n - g]) / h
+    w = [min(max(v, x[g]), x[n - 1 - g]) for v in x]  # winsorized sample
+    wm = sum(w) / n
+    sw2 = sum((v - wm) ** 2 for v in w) / (n - 1) if n > 1 else 0.0
+    d = (n - 1) * sw2 / (h * (h - 1)) if h > 1 else 0.0
+    return tm, d, h
 
 
-def finish(a, failed):
-    """The closing line and the exit status: 1 when a quantity failed the --decide rule."""
+def interval_text(rel, se, df, lo, hi, verdict, tol):
+    """The common tail of a quantity's line: difference, standard error, interval, verdict."""
+    return (f"difference {100 * rel:+.2f} % (standard error {100 * se:.2f} %, "
+            f"95 % interval {100 * lo:+.2f} … {100 * hi:+.2f} %, df {df:.1f}): {verdict} "
+            f"+-{100 * tol:.1f} %")
+
+
+def finish(a, results):
+    """The closing line and the exit status for the (label, verdict, lo, hi) of each quantity:
+    1 when one is "outside", or (--decide equivalence) not "within"."""
+    failed = [f"{label} {verdict} ({100 * lo:+.2f} … {100 * hi:+.2f} %)"
+              for label, verdict, lo, hi in results
+              if verdict == "outside" or (a.decide == "equivalence" and verdict != "within")]
     if failed:
         print("check_multires: FAILED (" + a.decide + "): " + ", ".join(failed) +
               f", tolerance {100 * a.tolerance:.1f} %")
@@ -121,7 +129,7 @@ def main_runs(a, table):
                   f"(need at least 2 for a spread)", file=sys.stderr)
             return 2
     how = f"{100 * a.trim:.0f} % trimmed means (Yuen)" if a.trim > 0 else "means"
-    failed = []
+    results = []
     for label, key, unit, scale in (("P_max", "peak_force_N", "N", 1.0),
                                     ("K_IC", "kic_plane_strain_Pa_sqrt_m", "MPa m^0.5", 1e-6)):
         try:
@@ -131,19 +139,17 @@ def main_runs(a, table):
             print(f"check_multires: {a.levels_csv}: column {e} missing or not a number",
                   file=sys.stderr)
             return 2
-        mu, mb, hu, hb, rel, se, df, lo, hi, verdict = yuen(xu, xb, a.trim, a.tolerance)
+        (mu, du, hu), (mb, db, hb) = trimmed(xu, a.trim), trimmed(xb, a.trim)
         if not mu > 0:
             print(f"check_multires: {a.levels_csv}: {label}: uniform mean {mu} (need > 0)",
                   file=sys.stderr)
             return 2
+        rel, se, df, lo, hi, verdict = welch(mu, du, hu, mb, db, hb, a.tolerance)
         print(f"{label} ({how}): uniform {mu * scale:.4g} {unit} (n {len(xu)}, {hu} kept), "
               f"band {mb * scale:.4g} {unit} (n {len(xb)}, {hb} kept), "
-              f"difference {100 * rel:+.2f} % (standard error {100 * se:.2f} %, "
-              f"95 % interval {100 * lo:+.2f} … {100 * hi:+.2f} %, df {df:.1f}): {verdict} "
-              f"+-{100 * a.tolerance:.1f} %")
-        if verdict == "outside" or (a.decide == "equivalence" and verdict != "within"):
-            failed.append(f"{label} {verdict} ({100 * lo:+.2f} … {100 * hi:+.2f} %)")
-    return finish(a, failed)
+              + interval_text(rel, se, df, lo, hi, verdict, a.tolerance))
+        results.append((label, verdict, lo, hi))
+    return finish(a, results)
 
 
 def main():
@@ -185,7 +191,7 @@ def main():
                   file=sys.stderr)
             return 2
     u, b = rows[a.uniform], rows[a.band]
-    failed = []
+    results = []
     for label, mean_key, sd_key, unit, scale in (
             ("P_max", "peak_force_mean_N", "peak_force_sd_N", "N", 1.0),
             ("K_IC", "kic_mean_Pa_sqrt_m", "kic_sd_Pa_sqrt_m", "MPa m^0.5", 1e-6)):
@@ -205,15 +211,12 @@ def main():
         rel, se, df, lo, hi, verdict = compare(mu, su, nu_, mb, sb, nb, a.tolerance)
         print(f"{label}: uniform {mu * scale:.4g} {unit} (n {nu_}, sd {su * scale:.3g}), "
               f"band {mb * scale:.4g} {unit} (n {nb}, sd {sb * scale:.3g}), "
-              f"difference {100 * rel:+.2f} % (standard error {100 * se:.2f} %, "
-              f"95 % interval {100 * lo:+.2f} … {100 * hi:+.2f} %, df {df:.1f}): {verdict} "
-              f"+-{100 * a.tolerance:.1f} %")
-        if verdict == "outside" or (a.decide == "equivalence" and verdict != "within"):
-            failed.append(f"{label} {verdict} ({100 * lo:+.2f} … {100 * hi:+.2f} %)")
+              + interval_text(rel, se, df, lo, hi, verdict, a.tolerance))
+        results.append((label, verdict, lo, hi))
     print(f"band particles {float(b['particles']):.0f} against {float(u['particles']):.0f} "
           f"({float(b['particles']) / float(u['particles']):.2f} x), wall per run "
           f"{float(b['wall_mean_s']):.1f} s against {float(u['wall_mean_s']):.1f} s")
-    return finish(a, failed)
+    return finish(a, results)
 
 
 if __name__ == "__main__":
