@@ -3,7 +3,8 @@
 
     scripts/check-multires.py STUDY_LEVELS_CSV UNIFORM_LEVEL BAND_LEVEL
                               [--tolerance 0.02] [--decide equivalence|not-outside]
-    scripts/check-multires.py STUDY_RUNS_CSV UNIFORM_LEVEL BAND_LEVEL [--trim 0.2] [...]
+    scripts/check-multires.py STUDY_RUNS_CSV UNIFORM_LEVEL BAND_LEVEL [--trim 0.2]
+                              [--seeds LO-HI] [--critical C] [...]
 
 Reads the `study_levels.csv` of a `ccnbd gmethod-study` that ran both scenes (seeds drawn
 independently on each side) and compares the band packing's mean P_max and mean K_IC (plane
@@ -21,7 +22,12 @@ Given the `study_runs.csv` instead (one row per run), the same test runs on trim
 (Yuen 1974: the --trim fraction of the runs cut from each tail, winsorized variances, Welch's
 degrees of freedom from the runs kept): robust against the rare run whose G-method fit fails
 (a K_IC two or three times off). --trim 0 (default) gives the test on plain means, the same as
-the levels table.
+the levels table. --seeds LO-HI keeps the runs with LO <= seed <= HI (a runs table that holds
+more seeds of one scene than of the other).
+
+--critical C replaces the Student t quantile by C: the interval is d +- C se (e.g. Pocock's
+2.453 for the last of six equally spaced looks at an overall 5 %, when the same comparison has
+been looked at before).
 
 --decide equivalence (default): exit 0 only when both are "within" (the claim "within 2 %").
 --decide not-outside: exit 0 unless one is "outside" (a regression check with few seeds: it
@@ -55,14 +61,15 @@ def t975(df):
     return [t for n, t in [(30, T975[-1])] + T975_TAIL if n <= k][-1]
 
 
-def welch(mu, vu, ku, mb, vb, kb, tol):
+def welch(mu, vu, ku, mb, vb, kb, tol, critical=None):
     """Relative difference (mb - mu) / mu of two estimates with variances vu, vb from ku, kb
-    values, its standard error, Welch-Satterthwaite degrees of freedom, 95 % interval, verdict."""
+    values, its standard error, Welch-Satterthwaite degrees of freedom, 95 % interval (or
+    +- critical standard errors), verdict."""
     rel = (mb - mu) / mu
     se = math.sqrt(vu + vb) / abs(mu)
     den = (vu * vu / (ku - 1) if ku > 1 else 0) + (vb * vb / (kb - 1) if kb > 1 else 0)
     df = (vu + vb) ** 2 / den if den > 0 else math.inf  # no spread on either side: inf
-    half = t975(df) * se
+    half = (critical if critical else t975(df)) * se
     lo, hi = rel - half, rel + half
     if -tol <= lo and hi <= tol:
         verdict = "within"
@@ -73,9 +80,9 @@ def welch(mu, vu, ku, mb, vb, kb, tol):
     return rel, se, df, lo, hi, verdict
 
 
-def compare(mu, su, nu_, mb, sb, nb, tol):
+def compare(mu, su, nu_, mb, sb, nb, tol, critical=None):
     """Welch's test on the means mu, mb with seed spreads su, sb of nu_, nb runs."""
-    return welch(mu, su * su / nu_, nu_, mb, sb * sb / nb, nb, tol)
+    return welch(mu, su * su / nu_, nu_, mb, sb * sb / nb, nb, tol, critical)
 
 
 def trimmed(x, trim):
@@ -93,10 +100,11 @@ def trimmed(x, trim):
     return tm, d, h
 
 
-def interval_text(rel, se, df, lo, hi, verdict, tol):
+def interval_text(rel, se, df, lo, hi, verdict, tol, critical=None):
     """The common tail of a quantity's line: difference, standard error, interval, verdict."""
+    what = f"interval +-{critical:g} se" if critical else "95 % interval"
     return (f"difference {100 * rel:+.2f} % (standard error {100 * se:.2f} %, "
-            f"95 % interval {100 * lo:+.2f} … {100 * hi:+.2f} %, df {df:.1f}): {verdict} "
+            f"{what} {100 * lo:+.2f} … {100 * hi:+.2f} %, df {df:.1f}): {verdict} "
             f"+-{100 * tol:.1f} %")
 
 
@@ -118,15 +126,25 @@ def main_runs(a, table):
     """The test on a runs table (one row per run): trimmed means, Yuen's interval."""
     runs = {}
     for r in table:
+        if a.seeds:
+            try:
+                seed = int(r["seed"])
+            except ValueError:
+                print(f"check_multires: {a.levels_csv}: seed '{r['seed']}' is not an integer",
+                      file=sys.stderr)
+                return 2
+            if not a.seeds[0] <= seed <= a.seeds[1]:
+                continue
         runs.setdefault(r["level"], []).append(r)
+    within = f" with seeds {a.seeds[0]}-{a.seeds[1]}" if a.seeds else ""
     for name in (a.uniform, a.band):
         if name not in runs:
-            print(f"check_multires: {a.levels_csv}: no level '{name}' (levels: {', '.join(runs)})",
-                  file=sys.stderr)
+            print(f"check_multires: {a.levels_csv}: no level '{name}'{within} "
+                  f"(levels: {', '.join(runs)})", file=sys.stderr)
             return 2
         if len(runs[name]) < 2:
-            print(f"check_multires: {a.levels_csv}: level '{name}' has {len(runs[name])} run "
-                  f"(need at least 2 for a spread)", file=sys.stderr)
+            print(f"check_multires: {a.levels_csv}: level '{name}' has {len(runs[name])} run"
+                  f"{within} (need at least 2 for a spread)", file=sys.stderr)
             return 2
     how = f"{100 * a.trim:.0f} % trimmed means (Yuen)" if a.trim > 0 else "means"
     results = []
@@ -144,10 +162,10 @@ def main_runs(a, table):
             print(f"check_multires: {a.levels_csv}: {label}: uniform mean {mu} (need > 0)",
                   file=sys.stderr)
             return 2
-        rel, se, df, lo, hi, verdict = welch(mu, du, hu, mb, db, hb, a.tolerance)
+        rel, se, df, lo, hi, verdict = welch(mu, du, hu, mb, db, hb, a.tolerance, a.critical)
         print(f"{label} ({how}): uniform {mu * scale:.4g} {unit} (n {len(xu)}, {hu} kept), "
               f"band {mb * scale:.4g} {unit} (n {len(xb)}, {hb} kept), "
-              + interval_text(rel, se, df, lo, hi, verdict, a.tolerance))
+              + interval_text(rel, se, df, lo, hi, verdict, a.tolerance, a.critical))
         results.append((label, verdict, lo, hi))
     return finish(a, results)
 
@@ -165,7 +183,27 @@ def main():
     ap.add_argument("--trim", type=float, default=0.0,
                     help="with a runs table: fraction of the runs cut from each tail "
                          "(Yuen's trimmed means; default 0 = plain means)")
+    ap.add_argument("--seeds", default=None, metavar="LO-HI",
+                    help="with a runs table: only the runs with LO <= seed <= HI")
+    ap.add_argument("--critical", type=float, default=None, metavar="C",
+                    help="interval d +- C standard errors instead of Student's 95 %% t "
+                         "(e.g. 2.453: Pocock, last of six looks)")
     a = ap.parse_args()
+    if a.critical is not None and not 0 < a.critical < 10:
+        print(f"check_multires: --critical {a.critical} is out of range (0, 10)", file=sys.stderr)
+        return 2
+    if a.seeds is not None:
+        lo, _, hi = a.seeds.partition("-")
+        try:
+            a.seeds = (int(lo), int(hi))
+        except ValueError:
+            print(f"check_multires: --seeds '{a.seeds}' is not LO-HI (two integers, e.g. 8-227)",
+                  file=sys.stderr)
+            return 2
+        if a.seeds[0] > a.seeds[1]:
+            print(f"check_multires: --seeds {a.seeds[0]}-{a.seeds[1]}: LO is above HI",
+                  file=sys.stderr)
+            return 2
     if not 0 < a.tolerance < 1:
         print(f"check_multires: --tolerance {a.tolerance} is out of range (0, 1)", file=sys.stderr)
         return 2
@@ -177,10 +215,11 @@ def main():
             table = list(csv.DictReader(f))
         if table and "seed" in table[0]:
             return main_runs(a, table)
-        if a.trim > 0:
-            print(f"check_multires: --trim needs a runs table (a 'seed' column); "
-                  f"{a.levels_csv} is a levels table", file=sys.stderr)
-            return 2
+        for opt, given in (("--trim", a.trim > 0), ("--seeds", a.seeds is not None)):
+            if given:
+                print(f"check_multires: {opt} needs a runs table (a 'seed' column); "
+                      f"{a.levels_csv} is a levels table", file=sys.stderr)
+                return 2
         rows = {r["level"]: r for r in table}
     except (OSError, KeyError, csv.Error) as e:
         print(f"check_multires: {a.levels_csv}: {e}", file=sys.stderr)
@@ -208,10 +247,10 @@ def main():
                   f"band {nb} runs (need a positive mean and at least one run each)",
                   file=sys.stderr)
             return 2
-        rel, se, df, lo, hi, verdict = compare(mu, su, nu_, mb, sb, nb, a.tolerance)
+        rel, se, df, lo, hi, verdict = compare(mu, su, nu_, mb, sb, nb, a.tolerance, a.critical)
         print(f"{label}: uniform {mu * scale:.4g} {unit} (n {nu_}, sd {su * scale:.3g}), "
               f"band {mb * scale:.4g} {unit} (n {nb}, sd {sb * scale:.3g}), "
-              + interval_text(rel, se, df, lo, hi, verdict, a.tolerance))
+              + interval_text(rel, se, df, lo, hi, verdict, a.tolerance, a.critical))
         results.append((label, verdict, lo, hi))
     print(f"band particles {float(b['particles']):.0f} against {float(u['particles']):.0f} "
           f"({float(b['particles']) / float(u['particles']):.2f} x), wall per run "

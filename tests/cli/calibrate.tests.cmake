@@ -75,4 +75,21 @@ if(CCNBD_PYTHON3)
                       ${multires_runs} uniform band --trim 0.2)
   check_multires_test(trim_needs_runs "--trim needs a runs table .*multires_levels.csv is a levels table"
                       ${multires_table} uniform same --trim 0.2)
+  # --seeds 8-16 drops seed 17 (the uniform K_IC outlier): plain means +0.13 %, interval
+  # -0.45 ... +0.70 % (by hand: means 799.1 and 800.1 kPa m^0.5, variances 20.0 (kPa m^0.5)^2 a
+  # side, se 0.27 %, df 16, t 2.120); --critical 2.453 on the 30-seed "same" row: +0.20 % +-
+  # 2.453 x 0.52 % = -1.07 ... +1.47 %; malformed or reversed seed ranges and --seeds on a levels
+  # table exit 2 with the reason.
+  check_multires_test(runs_seeds
+                      "K_IC \\(means\\): .*\\(n 9, 9 kept\\).*difference \\+0\\.13 % .*interval -0\\.45 .* \\+0\\.70 %, df 16\\.0\\).*check_multires: ok \\(equivalence\\)"
+                      ${multires_runs} uniform band --seeds 8-16)
+  check_multires_test(critical
+                      "P_max: .*difference \\+0\\.20 % .*interval \\+-2\\.453 se -1\\.07 .* \\+1\\.47 %.*check_multires: ok"
+                      ${multires_table} uniform same --critical 2.453)
+  check_multires_test(seeds_malformed "--seeds '9-x' is not LO-HI" ${multires_runs} uniform band --seeds 9-x)
+  check_multires_test(seeds_reversed "--seeds 17-8: LO is above HI" ${multires_runs} uniform band --seeds 17-8)
+  check_multires_test(seeds_needs_runs "--seeds needs a runs table .*multires_levels.csv is a levels table"
+                      ${multires_table} uniform same --seeds 8-16)
+  check_multires_test(seeds_empty "no level 'uniform' with seeds 30-40 \\(levels: \\)"
+                      ${multires_runs} uniform band --seeds 30-40)
 endif()
