@@ -4,7 +4,7 @@
     scripts/check-multires.py STUDY_LEVELS_CSV UNIFORM_LEVEL BAND_LEVEL
                               [--tolerance 0.02] [--decide equivalence|not-outside]
     scripts/check-multires.py STUDY_RUNS_CSV UNIFORM_LEVEL BAND_LEVEL [--trim 0.2]
-                              [--seeds LO-HI] [--critical C] [...]
+                              [--seeds LO-HI] [--critical C] [--paired] [...]
 
 Reads the `study_levels.csv` of a `ccnbd gmethod-study` that ran both scenes (seeds drawn
 independently on each side) and compares the band packing's mean P_max and mean K_IC (plane
@@ -24,6 +24,13 @@ degrees of freedom from the runs kept): robust against the rare run whose G-meth
 (a K_IC two or three times off). --trim 0 (default) gives the test on plain means, the same as
 the levels table. --seeds LO-HI keeps the runs with LO <= seed <= HI (a runs table that holds
 more seeds of one scene than of the other).
+
+--paired (runs table, plain means) pairs the runs by seed, for a band whose packing shares the
+uniform one's random numbers (`packing.band_source = uniform`: the same fine particles in the
+band): the relative difference of the means over the seeds run on both sides, d = mean(b) /
+mean(u) - 1, with the standard error of the ratio estimator, sd(b_s - (1 + d) u_s) /
+(sqrt(n) mean(u)), and Student's t with n - 1 degrees of freedom; the correlation of the pairs
+is printed. Seeds run on one side only are left out (and counted).
 
 --critical C replaces the Student t quantile by C: the interval is d +- C se (e.g. Pocock's
 2.453 for the last of six equally spaced looks at an overall 5 %, when the same comparison has
@@ -100,6 +107,30 @@ def trimmed(x, trim):
     return tm, d, h
 
 
+def paired(xu, xb, tol, critical=None):
+    """Relative difference mean(xb) / mean(xu) - 1 of paired values, the standard error of the
+    ratio estimator, n - 1 degrees of freedom, the 95 % interval (or +- critical standard
+    errors), the verdict and the correlation of the pairs."""
+    n = len(xu)
+    mu, mb = sum(xu) / n, sum(xb) / n
+    rel = mb / mu - 1
+    e = [b - (1 + rel) * u for u, b in zip(xu, xb)]  # mean(e) = 0 by the choice of rel
+    se = math.sqrt(sum(v * v for v in e) / (n - 1) / n) / abs(mu)
+    df = n - 1
+    half = (critical if critical else t975(df)) * se
+    lo, hi = rel - half, rel + half
+    if -tol <= lo and hi <= tol:
+        verdict = "within"
+    elif lo > tol or hi < -tol:
+        verdict = "outside"
+    else:
+        verdict = "unresolved"
+    su = math.sqrt(sum((u - mu) ** 2 for u in xu))
+    sb = math.sqrt(sum((b - mb) ** 2 for b in xb))
+    r = sum((u - mu) * (b - mb) for u, b in zip(xu, xb)) / (su * sb) if su * sb > 0 else 0.0
+    return rel, se, df, lo, hi, verdict, r
+
+
 def interval_text(rel, se, df, lo, hi, verdict, tol, critical=None):
     """The common tail of a quantity's line: difference, standard error, interval, verdict."""
     what = f"interval +-{critical:g} se" if critical else "95 % interval"
@@ -147,6 +178,24 @@ def main_runs(a, table):
                   f"{within} (need at least 2 for a spread)", file=sys.stderr)
             return 2
     how = f"{100 * a.trim:.0f} % trimmed means (Yuen)" if a.trim > 0 else "means"
+    if a.paired:
+        by_seed = {}
+        for name in (a.uniform, a.band):
+            by_seed[name] = {}
+            for r in runs[name]:
+                if r["seed"] in by_seed[name]:
+                    print(f"check_multires: {a.levels_csv}: level '{name}' has seed {r['seed']} "
+                          f"twice (--paired needs one run per seed and side)", file=sys.stderr)
+                    return 2
+                by_seed[name][r["seed"]] = r
+        both = [k for k in by_seed[a.uniform] if k in by_seed[a.band]]
+        if len(both) < 2:
+            print(f"check_multires: {a.levels_csv}: {len(both)} seed(s){within} run on both "
+                  f"sides (--paired needs at least 2)", file=sys.stderr)
+            return 2
+        runs = {name: [by_seed[name][k] for k in both] for name in (a.uniform, a.band)}
+        left = len(by_seed[a.uniform]) + len(by_seed[a.band]) - 2 * len(both)
+        how = f"paired by seed, {len(both)} pairs, {left} unpaired runs left out"
     results = []
     for label, key, unit, scale in (("P_max", "peak_force_N", "N", 1.0),
                                     ("K_IC", "kic_plane_strain_Pa_sqrt_m", "MPa m^0.5", 1e-6)):
@@ -158,6 +207,13 @@ def main_runs(a, table):
                   file=sys.stderr)
             return 2
         (mu, du, hu), (mb, db, hb) = trimmed(xu, a.trim), trimmed(xb, a.trim)
+        if a.paired and mu > 0:
+            rel, se, df, lo, hi, verdict, r = paired(xu, xb, a.tolerance, a.critical)
+            print(f"{label} ({how}): uniform {mu * scale:.4g} {unit}, band {mb * scale:.4g} "
+                  f"{unit}, correlation {r:+.3f}, "
+                  + interval_text(rel, se, df, lo, hi, verdict, a.tolerance, a.critical))
+            results.append((label, verdict, lo, hi))
+            continue
         if not mu > 0:
             print(f"check_multires: {a.levels_csv}: {label}: uniform mean {mu} (need > 0)",
                   file=sys.stderr)
@@ -188,7 +244,13 @@ def main():
     ap.add_argument("--critical", type=float, default=None, metavar="C",
                     help="interval d +- C standard errors instead of Student's 95 %% t "
                          "(e.g. 2.453: Pocock, last of six looks)")
+    ap.add_argument("--paired", action="store_true",
+                    help="with a runs table: pair the runs by seed (a band carved from the "
+                         "uniform packing); plain means only")
     a = ap.parse_args()
+    if a.paired and a.trim > 0:
+        print("check_multires: --paired works on plain means (leave out --trim)", file=sys.stderr)
+        return 2
     if a.critical is not None and not 0 < a.critical < 10:
         print(f"check_multires: --critical {a.critical} is out of range (0, 10)", file=sys.stderr)
         return 2
@@ -215,7 +277,8 @@ def main():
             table = list(csv.DictReader(f))
         if table and "seed" in table[0]:
             return main_runs(a, table)
-        for opt, given in (("--trim", a.trim > 0), ("--seeds", a.seeds is not None)):
+        for opt, given in (("--trim", a.trim > 0), ("--seeds", a.seeds is not None),
+                           ("--paired", a.paired)):
             if given:
                 print(f"check_multires: {opt} needs a runs table (a 'seed' column); "
                       f"{a.levels_csv} is a levels table", file=sys.stderr)

@@ -56,12 +56,13 @@ double Random::uniform()
 namespace
 {
 // Overlap "forces" for radii r: d_i = -sum_j (overlap_ij / 2) n_ij (Eq. 22). Returns the
-// largest overlap.
-double overlap_forces(const std::vector<Vec3>&   pos,
-                      const std::vector<double>& r,
-                      const NeighborList&        list,
-                      std::vector<Vec3>&         f,
-                      int                        threads)
+// largest overlap of a pair that can move (not both frozen).
+double overlap_forces(const std::vector<Vec3>&         pos,
+                      const std::vector<double>&       r,
+                      const NeighborList&              list,
+                      std::vector<Vec3>&               f,
+                      int                              threads,
+                      const std::vector<std::uint8_t>& frozen)
 {
   const long n  = static_cast<long>(pos.size());
   double     mx = 0;
@@ -77,7 +78,8 @@ double overlap_forces(const std::vector<Vec3>&   pos,
       if (ov > 0 && dist > 0)
       {
         d -= (0.5 * ov / dist) * dx;
-        mx = std::max(mx, ov);
+        if (frozen.empty() || !(frozen[i] && frozen[j]))
+          mx = std::max(mx, ov);
       }
     }
     f[i] = d;
@@ -94,11 +96,12 @@ struct Fire
   std::vector<Vec3>   v, f;
   std::vector<double> a, b, c;
 
-  double step(const Shape&               shape,
-              std::vector<Vec3>&         pos,
-              const std::vector<double>& r,
-              const NeighborList&        list,
-              int                        threads)
+  double step(const Shape&                     shape,
+              std::vector<Vec3>&               pos,
+              const std::vector<double>&       r,
+              const NeighborList&              list,
+              int                              threads,
+              const std::vector<std::uint8_t>& frozen)
   {
     const long n = static_cast<long>(pos.size());
     if (static_cast<long>(v.size()) != n)
@@ -109,7 +112,12 @@ struct Fire
       b.assign(n, 0);
       c.assign(n, 0);
     }
-    const double mx = overlap_forces(pos, r, list, f, threads);
+    const double mx = overlap_forces(pos, r, list, f, threads, frozen);
+    // Frozen particles (a carved band) feel no force and do not move.
+    if (!frozen.empty())
+      for (long i = 0; i < n; ++i)
+        if (frozen[i])
+          f[i] = Vec3{};
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (long i = 0; i < n; ++i)
     {
@@ -144,6 +152,8 @@ struct Fire
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (long i = 0; i < n; ++i)
     {
+      if (!frozen.empty() && frozen[i])
+        continue;
       Vec3       vi = (1 - alpha) * v[i] + mix * f[i] + dt * f[i];
       const Vec3 q  = shape.project(pos[i] + dt * vi, r[i]);
       v[i]          = (1.0 / dt) * (q - pos[i]);
@@ -152,6 +162,55 @@ struct Fire
     return mx;
   }
 };
+// Growth of the radii from s0 times their size in steps of 2 % with a few relaxation sweeps each,
+// then relaxation at full size until the largest overlap is below the tolerance (Eq. 22).
+// Frozen particles keep their full radius and their place. Returns the largest overlap of a pair
+// that can move; adds the sweeps to it.
+double grow_and_relax(const Shape&                     shape,
+                      const PackingOptions&            opt,
+                      const std::vector<double>&       radius,
+                      const std::vector<std::uint8_t>& frozen,
+                      double                           s,
+                      std::vector<Vec3>&               pos,
+                      long&                            it)
+{
+  const long          n = static_cast<long>(pos.size());
+  std::vector<double> rs(n);
+  const double        rmax = *std::max_element(radius.begin(), radius.end());
+  NeighborList        list;
+  std::vector<Vec3>   at_build;
+  Fire                fire;
+  double              last  = 0;
+  auto                sweep = [&](double skin)
+  {
+    double moved = 0;
+    if (!at_build.empty())
+      for (long i = 0; i < n; ++i)
+        moved = std::max(moved, norm2(pos[i] - at_build[i]));
+    if (at_build.empty() || moved > 0.25 * skin * skin)
+    {
+      list     = neighbors_cell_list(pos, rs, skin, opt.threads);
+      at_build = pos;
+    }
+    ++it;
+    return fire.step(shape, pos, rs, list, opt.threads, frozen);
+  };
+  while (s < 1.0)
+  {
+    s = std::min(1.0, s * 1.02);
+    for (long i = 0; i < n; ++i)
+      rs[i] = !frozen.empty() && frozen[i] ? radius[i] : s * radius[i];
+    at_build.clear();
+    for (int k = 0; k < 20; ++k)
+      if ((last = sweep(0.5 * rmax)) < 0.01 * s * opt.radius_min)
+        break;
+  }
+  const double tol = opt.tolerance * opt.radius_min;
+  while (it < opt.max_iterations && (last = sweep(0.5 * rmax)) > tol)
+  {
+  }
+  return last;
+}
 } // namespace
 
 double band_volume(const Shape& shape, double h)
@@ -180,10 +239,40 @@ ParticleStore pack(const Shape& shape, const PackingOptions& opt, PackingStats* 
                   opt.transition_half_width < shape.radius))
     throw std::invalid_argument(
         "pack: transition_half_width must lie between band_half_width and the shape radius");
-  Random              rng(opt.seed);
+  // A carved band (PackingOptions::band_from_uniform): the particles of the uniform packing of
+  // the same seed whose centres lie in the band, frozen, and the other zones packed around them
+  // from a random sequence of their own.
+  const bool          carve = multi && opt.band_from_uniform;
+  Random              rng(carve ? opt.seed ^ 0xc2b2ae3d27d4eb4fULL : opt.seed);
   const double        V = shape.volume();
   std::vector<double> radius;
+  std::vector<Vec3>   pos;
   double              vol = 0;
+  long                it       = 0;
+  double              excluded = 0; // volume counted but not filled (carved band)
+  if (carve)
+  {
+    PackingOptions uniform        = opt;
+    uniform.band_half_width       = 0;
+    uniform.transition_half_width = 0;
+    uniform.band_from_uniform     = false;
+    PackingStats        us;
+    const ParticleStore full = pack(shape, uniform, &us);
+    it                       = us.iterations;
+    for (std::size_t i = 0; i < full.size(); ++i)
+      if (std::fabs(full.pos[i].y) < opt.band_half_width)
+      {
+        radius.push_back(full.radius[i]);
+        pos.push_back(full.pos[i]);
+        vol += 4.0 / 3.0 * M_PI * full.radius[i] * full.radius[i] * full.radius[i];
+      }
+    // The band's particles stick out of it by up to radius_max, and the coarse ones cannot
+    // fill the pores between them there: the other zones are filled as if the band were
+    // radius_max wider (without this the packing jams against the frozen band).
+    excluded = opt.solid_fraction * (band_volume(shape, opt.band_half_width + opt.radius_max) -
+                                     band_volume(shape, opt.band_half_width));
+    vol += excluded;
+  }
   // Fine radii for the band (the whole shape when uniform), then the transition radii for the
   // zone up to transition_half_width (graded band), then coarse radii for the rest; each zone
   // to the target solid fraction of the volume up to its outer edge.
@@ -197,8 +286,10 @@ ParticleStore pack(const Shape& shape, const PackingOptions& opt, PackingStats* 
     }
     return static_cast<long>(radius.size());
   };
-  const long n_fine =
-      fill(opt.radius_min, opt.radius_max, multi ? band_volume(shape, opt.band_half_width) : V);
+  const long n_fine = carve ? static_cast<long>(radius.size())
+                            : fill(opt.radius_min,
+                                   opt.radius_max,
+                                   multi ? band_volume(shape, opt.band_half_width) : V);
   const long n_mid = graded ? fill(opt.transition_radius_min,
                                    opt.transition_radius_max,
                                    band_volume(shape, opt.transition_half_width))
@@ -214,8 +305,8 @@ ParticleStore pack(const Shape& shape, const PackingOptions& opt, PackingStats* 
   };
   double            s  = 0.5;
   const Vec3        lo = shape.lo(), hi = shape.hi();
-  std::vector<Vec3> pos(n), next(n);
-  for (long i = 0; i < n; ++i)
+  pos.resize(n);
+  for (long i = carve ? n_fine : 0; i < n; ++i)
     for (;;)
     {
       const Vec3 p{lo.x + (hi.x - lo.x) * rng.uniform(),
@@ -230,49 +321,22 @@ ParticleStore pack(const Shape& shape, const PackingOptions& opt, PackingStats* 
         break;
       }
     }
-  std::vector<double> rs(n);
-  const double        rmax = *std::max_element(radius.begin(), radius.end());
-  NeighborList        list;
-  std::vector<Vec3>   at_build;
-  Fire                fire;
-  long                it    = 0;
-  double              last  = 0;
-  auto                sweep = [&](double skin)
+  // A carved band keeps its particles' sizes and places.
+  std::vector<std::uint8_t> frozen;
+  if (carve)
   {
-    double moved = 0;
-    if (!at_build.empty())
-      for (long i = 0; i < n; ++i)
-        moved = std::max(moved, norm2(pos[i] - at_build[i]));
-    if (at_build.empty() || moved > 0.25 * skin * skin)
-    {
-      list     = neighbors_cell_list(pos, rs, skin, opt.threads);
-      at_build = pos;
-    }
-    ++it;
-    return fire.step(shape, pos, rs, list, opt.threads);
-  };
-  // Growth in steps of 2 % of the radius with a few relaxation sweeps each, then relaxation at
-  // full size until the largest overlap is below the tolerance.
-  while (s < 1.0)
-  {
-    s = std::min(1.0, s * 1.02);
-    for (long i = 0; i < n; ++i)
-      rs[i] = s * radius[i];
-    at_build.clear();
-    for (int k = 0; k < 20; ++k)
-      if ((last = sweep(0.5 * rmax)) < 0.01 * s * opt.radius_min)
-        break;
+    frozen.assign(n, 0);
+    std::fill(frozen.begin(), frozen.begin() + n_fine, 1);
   }
-  const double tol = opt.tolerance * opt.radius_min;
-  while (it < opt.max_iterations && (last = sweep(0.5 * rmax)) > tol)
-  {
-  }
+  long         sweeps = 0;
+  const double last   = grow_and_relax(shape, opt, radius, frozen, s, pos, sweeps);
+  it += sweeps;
   ParticleStore p;
   for (long i = 0; i < n; ++i)
     p.add(i, pos[i], radius[i], opt.density);
   if (stats)
   {
-    stats->solid_fraction = vol / V;
+    stats->solid_fraction       = (vol - excluded) / V;
     stats->max_overlap    = last / opt.radius_min;
     stats->iterations     = it;
     stats->particles      = n;

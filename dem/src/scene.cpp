@@ -88,6 +88,13 @@ ParameterSet scene_parameters()
                  Range::closed(0.0, 1.0),
                  "m",
                  "largest radius of the transition zone (>= transition_radius_min)");
+  p.declare_text("packing.band_source",
+                 "own",
+                 {"own", "uniform"},
+                 "where the band's fine particles come from: own draws and relaxes them with the "
+                 "rest; uniform carves them from the uniform packing of the same seed (the same "
+                 "particles where |y| < band_half_width, frozen while the other zones are packed "
+                 "around them: a band paired with the uniform packing, docs/dem-calibration.md)");
   p.declare_real("packing.bond_gap",
                  0.05,
                  Range::closed(0.0, 1.0),
@@ -319,6 +326,9 @@ Scene read_scene(const std::string& path)
     throw InputError(path + ": key 'packing.transition_half_width': value " +
                      num(p.real("packing.transition_half_width")) +
                      " m needs a band (valid: 0 when packing.band_half_width = 0)");
+  else if (p.text("packing.band_source") != "own")
+    throw InputError(path + ": key 'packing.band_source': value '" + p.text("packing.band_source") +
+                     "' needs a band (valid: own when packing.band_half_width = 0)");
   if (s.material.radius_max * 6 > std::min(s.R, s.B))
     throw InputError(path + ": key 'particle.radius_max': value " + num(s.material.radius_max) +
                      " m is too large for the specimen (valid range (0, " +
@@ -351,6 +361,7 @@ Specimen3D build_specimen(const Scene& scene, int threads)
   po.transition_half_width = p.real("packing.transition_half_width");
   po.transition_radius_min = p.real("packing.transition_radius_min");
   po.transition_radius_max = p.real("packing.transition_radius_max");
+  po.band_from_uniform     = p.text("packing.band_source") == "uniform";
   ParticleStore all = pack(shape, po, &out.packing);
   if (out.packing.max_overlap > 10 * po.tolerance)
     log::warning("dem packing: relaxation left overlaps up to " + num(out.packing.max_overlap) +

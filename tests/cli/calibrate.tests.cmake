@@ -92,4 +92,16 @@ if(CCNBD_PYTHON3)
                       ${multires_table} uniform same --seeds 8-16)
   check_multires_test(seeds_empty "no level 'uniform' with seeds 30-40 \\(levels: \\)"
                       ${multires_runs} uniform band --seeds 30-40)
+  # --paired (runs paired by seed): the level "short" has seeds 8-11 only, its P_max 1.01 x the
+  # uniform's +-10 N (+10, -10, +10, -10): d = +1.00 %, e_s = b_s - 1.01 u_s = +-10 N, sd(e)
+  # 11.55 N, se 11.55 / (2 x 4950) = 0.12 %, t(3) 3.182: +0.63 ... +1.37 %, correlation +0.897
+  # (by hand); 6 uniform runs unpaired. A seed twice on one side, --paired with --trim or on a
+  # levels table exit 2 with the reason.
+  check_multires_test(paired
+                      "P_max \\(paired by seed, 4 pairs, 6 unpaired runs left out\\): uniform 4950 N, band 5000 N, correlation \\+0\\.897, difference \\+1\\.00 % \\(standard error 0\\.12 %, 95 % interval \\+0\\.63 … \\+1\\.37 %, df 3\\.0\\): within.*check_multires: ok \\(equivalence\\)"
+                      ${multires_runs} uniform short --paired)
+  check_multires_test(paired_duplicate_seed "level 'dup' has seed 8 twice" ${multires_runs} uniform dup --paired)
+  check_multires_test(paired_trim "--paired works on plain means" ${multires_runs} uniform band --paired --trim 0.2)
+  check_multires_test(paired_needs_runs "--paired needs a runs table .*multires_levels.csv is a levels table"
+                      ${multires_table} uniform same --paired)
 endif()

@@ -257,3 +257,78 @@ TEST(DemPacking, GradedBandPutsEachRadiusRangeInItsZone)
   bad.band_half_width = 0;
   EXPECT_THROW(pack(disc, bad), std::invalid_argument);
 }
+
+TEST(DemPacking, CarvedBandKeepsTheUniformPackingsBand)
+{
+  // band_from_uniform: the particles of the uniform packing (same seed) whose centres lie in
+  // |y| < h come back unchanged, bit for bit and in order, and the coarse radii fill the rest
+  // (less a layer radius_max wide at the band's edge) to the target fraction around them,
+  // relaxed to the tolerance; the same for 1 and 2 threads; without a band the flag is ignored
+  // (the uniform packing).
+  const Shape disc{Shape::Axis::z, 8e-3, 3e-3};
+  auto        u       = small_disc_options();
+  u.solid_fraction    = 0.57;
+  u.max_iterations    = 2000;
+  u.threads           = 1;
+  auto o              = u;
+  o.band_half_width   = 2e-3;
+  o.coarse_radius_min = 0.55e-3;
+  o.coarse_radius_max = 0.6e-3;
+  o.band_from_uniform = true;
+  PackingStats su, st;
+  const auto   full = pack(disc, u, &su);
+  const auto   a    = pack(disc, o, &st);
+  std::cout << "carved band: " << st.particles << " particles (" << st.coarse_particles
+            << " coarse), solid fraction " << st.solid_fraction << ", max overlap/rmin "
+            << st.max_overlap << ", " << st.iterations << " iterations (uniform " << su.iterations
+            << ")\n";
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < full.size(); ++i)
+    if (std::fabs(full.pos[i].y) < o.band_half_width)
+    {
+      ASSERT_LT(k, a.size());
+      ASSERT_EQ(a.radius[k], full.radius[i]) << i;
+      ASSERT_EQ(a.pos[k].x, full.pos[i].x) << i;
+      ASSERT_EQ(a.pos[k].y, full.pos[i].y) << i;
+      ASSERT_EQ(a.pos[k].z, full.pos[i].z) << i;
+      ++k;
+    }
+  ASSERT_GT(k, 100u);
+  EXPECT_EQ(static_cast<long>(k), st.particles - st.coarse_particles);
+  EXPECT_GT(st.iterations, su.iterations);
+  // The rest: coarse radii only, to the target fraction of the volume beyond |y| = h + radius_max,
+  // none wholly inside the band, the overlaps relaxed.
+  double vc             = 0;
+  long   coarse_in_band = 0;
+  for (std::size_t i = k; i < a.size(); ++i)
+  {
+    ASSERT_GE(a.radius[i], o.coarse_radius_min) << i;
+    vc += 4.0 / 3.0 * M_PI * std::pow(a.radius[i], 3);
+    coarse_in_band += std::fabs(a.pos[i].y) < o.band_half_width - a.radius[i];
+  }
+  const double Vx = band_volume(disc, o.band_half_width + o.radius_max);
+  EXPECT_NEAR(vc / (disc.volume() - Vx), 0.57, 0.01);
+  double vf = 0;
+  for (std::size_t i = 0; i < k; ++i)
+    vf += 4.0 / 3.0 * M_PI * std::pow(a.radius[i], 3);
+  EXPECT_NEAR(st.solid_fraction, (vf + vc) / disc.volume(), 1e-12);
+  // The layer left out: 0.57 of the strip h <= |y| < h + radius_max (5 % of this small disc).
+  const double Vb = band_volume(disc, o.band_half_width);
+  EXPECT_NEAR(st.solid_fraction, 0.57 * (1 - (Vx - Vb) / disc.volume()), 0.01);
+  EXPECT_LT(coarse_in_band, 0.02 * st.coarse_particles + 1);
+  EXPECT_LT(st.max_overlap, 0.1); // short budget (the free band: 0.054; the C-8 scenes reach 1e-3)
+  o.threads     = 2;
+  const auto a2 = pack(disc, o);
+  ASSERT_EQ(a.size(), a2.size());
+  for (std::size_t i = 0; i < a.size(); ++i)
+    ASSERT_EQ(a.pos[i].y, a2.pos[i].y) << i;
+  // No band: the flag is ignored.
+  auto w               = u;
+  w.max_iterations     = 200;
+  auto wf              = w;
+  wf.band_from_uniform = true;
+  const auto pw = pack(disc, w), pf = pack(disc, wf);
+  ASSERT_EQ(pw.size(), pf.size());
+  for (std::size_t i = 0; i < pw.size(); ++i)
+    ASSERT_EQ(pw.pos[i].x, pf.pos[i].x) << i;
+}

@@ -194,6 +194,16 @@ TEST(DemScene, BadScenesGiveClearErrors)
       m7.find("'packing.transition_radius_min'/'packing.transition_radius_max': values 0, 0 m"),
       std::string::npos)
       << m7;
+  // A carved band needs a band; a bad source names the valid choices.
+  const std::string m8 = message(write_scene("bad8", "[packing]\nband_source = uniform"));
+  EXPECT_NE(m8.find("'packing.band_source': value 'uniform' needs a band (valid: own when "
+                    "packing.band_half_width = 0)"),
+            std::string::npos)
+      << m8;
+  const std::string m9 = message(write_scene("bad9", band + "band_source = carved"));
+  EXPECT_NE(m9.find("packing.band_source"), std::string::npos) << m9;
+  EXPECT_NE(m9.find("carved"), std::string::npos) << m9;
+  EXPECT_NE(m9.find("own"), std::string::npos) << m9;
 }
 
 TEST(DemScene, UnstableTimeStepStopsTheRunWithoutResults)

@@ -60,6 +60,15 @@ struct PackingOptions
   /// rest, so that the coarsest particles lie only far from the crack plane. 0: no such zone.
   double transition_half_width = 0;
   double transition_radius_min = 0, transition_radius_max = 0; ///< [m]
+  /// Carved band (a paired design): true takes the band's particles from the uniform packing of
+  /// the same seed (those whose centres lie in |y| < band_half_width, bit for bit the same
+  /// particles and places) and packs the transition and coarse zones around them with the band
+  /// frozen, so that the band and the uniform packing share the microstructure where the crack
+  /// runs. The other zones are filled as if the band were radius_max wider (the band's particles
+  /// stick out of it by up to radius_max; the coarse ones jam against them otherwise). false:
+  /// the band's radii are drawn and relaxed with the rest. Used when band_half_width > 0; each
+  /// relaxation has max_iterations of its own.
+  bool band_from_uniform = false;
 };
 
 /// Volume of the shape within |y| < h (y is a radial coordinate for both axes): a circular
@@ -81,8 +90,9 @@ struct PackingStats
 /// band (multi-resolution), the fine radii fill the band and the coarse radii the rest to the
 /// same solid fraction (with a transition zone: fine, transition and coarse radii, each zone to
 /// the solid fraction of its own volume); each particle starts at a random centre in its own
-/// zone and moves freely during relaxation. Throws std::invalid_argument on radii that are not
-/// 0 < min <= max and on zones that do not nest inside the shape.
+/// zone and moves freely during relaxation (a carved band: see band_from_uniform). Throws
+/// std::invalid_argument on radii that are not 0 < min <= max and on zones that do not nest inside
+/// the shape.
 ParticleStore pack(const Shape& shape, const PackingOptions& opt, PackingStats* stats = nullptr);
 
 /// True when the point lies in the saw kerf of the chevron notch: |y| < w/2 and inside a saw
