@@ -68,14 +68,9 @@ def t975(df):
     return [t for n, t in [(30, T975[-1])] + T975_TAIL if n <= k][-1]
 
 
-def welch(mu, vu, ku, mb, vb, kb, tol, critical=None):
-    """Relative difference (mb - mu) / mu of two estimates with variances vu, vb from ku, kb
-    values, its standard error, Welch-Satterthwaite degrees of freedom, 95 % interval (or
-    +- critical standard errors), verdict."""
-    rel = (mb - mu) / mu
-    se = math.sqrt(vu + vb) / abs(mu)
-    den = (vu * vu / (ku - 1) if ku > 1 else 0) + (vb * vb / (kb - 1) if kb > 1 else 0)
-    df = (vu + vb) ** 2 / den if den > 0 else math.inf  # no spread on either side: inf
+def verdict_of(rel, se, df, tol, critical=None):
+    """The interval rel +- t se (Student's 95 % t at df, or +- critical se) and its verdict
+    against +-tol."""
     half = (critical if critical else t975(df)) * se
     lo, hi = rel - half, rel + half
     if -tol <= lo and hi <= tol:
@@ -84,6 +79,18 @@ def welch(mu, vu, ku, mb, vb, kb, tol, critical=None):
         verdict = "outside"
     else:
         verdict = "unresolved"
+    return lo, hi, verdict
+
+
+def welch(mu, vu, ku, mb, vb, kb, tol, critical=None):
+    """Relative difference (mb - mu) / mu of two estimates with variances vu, vb from ku, kb
+    values, its standard error, Welch-Satterthwaite degrees of freedom, 95 % interval (or
+    +- critical standard errors), verdict."""
+    rel = (mb - mu) / mu
+    se = math.sqrt(vu + vb) / abs(mu)
+    den = (vu * vu / (ku - 1) if ku > 1 else 0) + (vb * vb / (kb - 1) if kb > 1 else 0)
+    df = (vu + vb) ** 2 / den if den > 0 else math.inf  # no spread on either side: inf
+    lo, hi, verdict = verdict_of(rel, se, df, tol, critical)
     return rel, se, df, lo, hi, verdict
 
 
@@ -117,14 +124,7 @@ def paired(xu, xb, tol, critical=None):
     e = [b - (1 + rel) * u for u, b in zip(xu, xb)]  # mean(e) = 0 by the choice of rel
     se = math.sqrt(sum(v * v for v in e) / (n - 1) / n) / abs(mu)
     df = n - 1
-    half = (critical if critical else t975(df)) * se
-    lo, hi = rel - half, rel + half
-    if -tol <= lo and hi <= tol:
-        verdict = "within"
-    elif lo > tol or hi < -tol:
-        verdict = "outside"
-    else:
-        verdict = "unresolved"
+    lo, hi, verdict = verdict_of(rel, se, df, tol, critical)
     su = math.sqrt(sum((u - mu) ** 2 for u in xu))
     sb = math.sqrt(sum((b - mb) ** 2 for b in xb))
     r = sum((u - mu) * (b - mb) for u, b in zip(xu, xb)) / (su * sb) if su * sb > 0 else 0.0

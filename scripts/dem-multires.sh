@@ -6,6 +6,11 @@
 #   level1-ratio15 (default): ccnbd-c8-level1-band14-ratio15.toml (1.20-1.34 mm in |y| < 14 mm
 #            = 11 fine radii, 1.80-2.01 mm = 1.5 x outside) against ccnbd-c8-level1.toml
 #            (1.20-1.34 mm everywhere); docs: SEEDS = 300;
+#   with CARVED=1 instead, the paired designs (band carved from the uniform packing of the same
+#   seed, packing.band_source = uniform; check-multires.py --paired on the runs table):
+#   level1-carved: ccnbd-c8-level1-band14-ratio15-carved.toml (the 1.5 x design) against
+#            ccnbd-c8-level1.toml; docs: seeds 28-187 after a pilot of 8-27;
+#   level1-paper-carved: ccnbd-c8-level1-band-paper-carved.toml (the 2.3 x paper design);
 #   with ALL=1 also
 #   level1-graded: ccnbd-c8-level1-band14-graded.toml (the same band, 1.80-2.01 mm = 1.5 x in
 #            14 <= |y| < 24 mm, 2.76-3.08 mm = 2.3 x beyond: the level-1 check of
@@ -30,6 +35,10 @@ E_GPa=$(awk -F, '$1 == "dem_E_ucs" { print $2 / 1e9 }' "$ref")
 nu=$(awk -F, '$1 == "dem_nu_ucs" { print $2 }' "$ref")
 s=$root/data/scenes
 pairs="ccnbd-c8-level1:ccnbd-c8-level1-band14-ratio15:level1-ratio15"
+if [ "${CARVED:-0}" = 1 ]; then
+  pairs="ccnbd-c8-level1:ccnbd-c8-level1-band14-ratio15-carved:level1-carved"
+  pairs="$pairs ccnbd-c8-level1:ccnbd-c8-level1-band-paper-carved:level1-paper-carved"
+fi
 if [ "${ALL:-0}" = 1 ]; then
   pairs="$pairs ccnbd-c8-level1:ccnbd-c8-level1-band14-graded:level1-graded"
   pairs="$pairs ccnbd-c8-level1:ccnbd-c8-level1-band-paper:level1-paper"
@@ -45,6 +54,10 @@ for pair in $pairs; do
   [ -e "$out/$name/runs" ] || ln -s ../runs "$out/$name/runs"
   "$build/cli/ccnbd" gmethod-study "$s/$uniform.toml" "$s/$band.toml" --out "$out/$name" --E "$E_GPa" \
     --nu "$nu" --seeds "$seeds" --seeded-levels 2 --threads "${THREADS:-2}" --quiet
-  python3 "$root/scripts/check-multires.py" "$out/$name/study_levels.csv" "$uniform" "$band" || status=1
+  case $band in
+    *-carved) python3 "$root/scripts/check-multires.py" "$out/$name/study_runs.csv" "$uniform" "$band" \
+                --paired || status=1 ;;
+    *) python3 "$root/scripts/check-multires.py" "$out/$name/study_levels.csv" "$uniform" "$band" || status=1 ;;
+  esac
 done
 exit $status

@@ -21,6 +21,23 @@ PackingOptions small_disc_options()
   o.threads        = 2;
   return o;
 }
+
+// The band tests' disc (R = 8 mm, B = 3 mm) and options: solid fraction 0.57, a short budget
+// (test time; the C-8 band scenes relax to 1e-3), 1 thread; with bands of h = 2 mm, the given
+// coarse radii.
+const Shape band_disc{Shape::Axis::z, 8e-3, 3e-3};
+
+PackingOptions band_options(double h, double coarse_min, double coarse_max)
+{
+  auto o              = small_disc_options();
+  o.solid_fraction    = 0.57;
+  o.max_iterations    = 2000;
+  o.threads           = 1;
+  o.band_half_width   = h;
+  o.coarse_radius_min = coarse_min;
+  o.coarse_radius_max = coarse_max;
+  return o;
+}
 } // namespace
 
 TEST(DemPacking, DenseWithoutOverlapAndReproducible)
@@ -102,14 +119,8 @@ TEST(DemPacking, MultiResolutionBand)
 {
   // Fine radii only in |y| < h, coarse radii (1.5 x) outside; dense, no overlaps, reproducible
   // for 1 and 2 threads, and the uniform packing is unchanged when the band is off.
-  const Shape disc{Shape::Axis::z, 8e-3, 3e-3};
-  auto        o       = small_disc_options();
-  o.solid_fraction    = 0.57;
-  o.max_iterations    = 2000; // short budget (test time); the C-8 band scene relaxes to 1e-3
-  o.threads           = 1;
-  o.band_half_width   = 2e-3;
-  o.coarse_radius_min = 0.55e-3;
-  o.coarse_radius_max = 0.6e-3;
+  const Shape& disc = band_disc;
+  auto         o    = band_options(2e-3, 0.55e-3, 0.6e-3);
   PackingStats st;
   const auto   a = pack(disc, o, &st);
   std::cout << "multi-resolution: " << st.particles << " particles (" << st.coarse_particles
@@ -177,14 +188,8 @@ TEST(DemPacking, GradedBandPutsEachRadiusRangeInItsZone)
   // (1.7 x) beyond: each zone filled to the target fraction of its own volume, each range stays
   // in its zone after relaxation, the same for 1 and 2 threads; transition_half_width = 0 gives
   // the two-zone packing bit for bit.
-  const Shape disc{Shape::Axis::z, 8e-3, 3e-3};
-  auto        o           = small_disc_options();
-  o.solid_fraction        = 0.57;
-  o.max_iterations        = 2000;
-  o.threads               = 1;
-  o.band_half_width       = 2e-3;
-  o.coarse_radius_min     = 0.60e-3;
-  o.coarse_radius_max     = 0.65e-3;
+  const Shape& disc       = band_disc;
+  auto         o          = band_options(2e-3, 0.60e-3, 0.65e-3);
   o.transition_half_width = 4.5e-3;
   o.transition_radius_min = 0.46e-3;
   o.transition_radius_max = 0.50e-3;
@@ -265,16 +270,12 @@ TEST(DemPacking, CarvedBandKeepsTheUniformPackingsBand)
   // (less a layer radius_max wide at the band's edge) to the target fraction around them,
   // relaxed to the tolerance; the same for 1 and 2 threads; without a band the flag is ignored
   // (the uniform packing).
-  const Shape disc{Shape::Axis::z, 8e-3, 3e-3};
-  auto        u       = small_disc_options();
-  u.solid_fraction    = 0.57;
-  u.max_iterations    = 2000;
-  u.threads           = 1;
-  auto o              = u;
-  o.band_half_width   = 2e-3;
-  o.coarse_radius_min = 0.55e-3;
-  o.coarse_radius_max = 0.6e-3;
+  const Shape& disc   = band_disc;
+  auto         o      = band_options(2e-3, 0.55e-3, 0.6e-3);
   o.band_from_uniform = true;
+  auto u              = o;
+  u.band_half_width   = 0; // the uniform packing of the same seed
+  u.band_from_uniform = false;
   PackingStats su, st;
   const auto   full = pack(disc, u, &su);
   const auto   a    = pack(disc, o, &st);

@@ -304,3 +304,17 @@ TEST(DemScene, CcnbdCrackRunsInTheLigamentBandAtThePeak)
   EXPECT_LE(j["ae"]["fraction_near_platens_at_peak"].get<double>(), 0.2);
   EXPECT_LT(j["energy"]["imbalance_over_E_w_worst"].get<double>(), 0.01);
 }
+
+TEST(DemScene, EveryShippedSceneReads)
+{
+  // Every scene file in data/scenes parses and passes the checks of read_scene (keys, ranges,
+  // zones), so a scene that the docs cite cannot rot unnoticed.
+  int count = 0;
+  for (const auto& e : fs::directory_iterator(CCNBD_SOURCE_DIR "/data/scenes"))
+    if (e.path().extension() == ".toml")
+    {
+      EXPECT_NO_THROW(read_scene(e.path().string())) << e.path();
+      ++count;
+    }
+  EXPECT_GT(count, 10);
+}
