@@ -20,25 +20,27 @@ ccnbd_cli_test(gmethod_study_not_ccnbd RC 2 OUT "ucs-synthetic.toml: key 'scene.
                    --out ${work}/gmethod_study_not_ccnbd/out)
 
 # The multi-resolution packing against the uniform one at level 1 (issue 5): six seeds each of
-# ccnbd-c8-level1-band14-ratio15.toml (band 11 fine radii, outer radii 1.5 x: the design that the
-# study in docs/dem-calibration.md Sect. 3 compares at 220 seeds a side) and the uniform
-# ccnbd-c8-level1.toml, to 75 % post-peak with the G-method (about 5 min on 2 threads), then
-# scripts/check-multires.py --decide not-outside: it fails when the band packing's mean P_max or
-# K_IC is shown (95 % interval wholly outside) to differ from the uniform one by more than 2 %.
-# Six seeds cannot show the equivalence: at a seed scatter of 5-7 % the interval is about +-7 %
-# wide (seeds 8-13: P_max -8.2 ... +6.7 %, K_IC -11.4 ... +1.6 %), so the test catches a band
-# that is off by more than about 9 %; the equivalence itself is the study's
-# (scripts/dem-multires.sh).
+# ccnbd-c8-level1-band14-ratio15-carved.toml (band 11 fine radii carved from the uniform packing
+# of the same seed, outer radii 1.5 x: the design shown within 2 % at 160 pairs in
+# docs/dem-calibration.md Sect. 3) and the uniform ccnbd-c8-level1.toml, to 75 % post-peak with
+# the G-method (about 5 min on 2 threads), then scripts/check-multires.py --paired --decide
+# not-outside on the runs table: it fails when the band packing's mean P_max or K_IC is shown
+# (95 % interval wholly outside) to differ from the uniform one by more than 2 %. Six pairs
+# cannot show the equivalence, but pairing narrows the interval to about a third of the unpaired
+# one (seeds 8-13: P_max -2.67 ... +4.37 %, K_IC -5.67 ... +3.88 %; the free band's unpaired:
+# -8.2 ... +6.7 %, -11.4 ... +1.6 %), so the test catches a band that is off by more than about
+# 4.5 % (P_max) or 6 % (K_IC); the equivalence itself is the study's
+# (CARVED=1 scripts/dem-multires.sh).
 if(CCNBD_PYTHON3)
   add_test(NAME cli.dem_multires_level1
            COMMAND sh -c "rm -rf '${work}/dem_multires_level1' && '$<TARGET_FILE:ccnbd>' gmethod-study \
-'${data}/scenes/ccnbd-c8-level1.toml' '${data}/scenes/ccnbd-c8-level1-band14-ratio15.toml' \
+'${data}/scenes/ccnbd-c8-level1.toml' '${data}/scenes/ccnbd-c8-level1-band14-ratio15-carved.toml' \
 --out '${work}/dem_multires_level1' --E 3.66 --nu 0.28 --seeds 6 --seeded-levels 2 --threads 2 --quiet \
 && '${CCNBD_PYTHON3}' '${PROJECT_SOURCE_DIR}/scripts/check-multires.py' \
-'${work}/dem_multires_level1/study_levels.csv' ccnbd-c8-level1 ccnbd-c8-level1-band14-ratio15 \
---decide not-outside")
+'${work}/dem_multires_level1/study_runs.csv' ccnbd-c8-level1 ccnbd-c8-level1-band14-ratio15-carved \
+--paired --decide not-outside")
   set_tests_properties(cli.dem_multires_level1 PROPERTIES TIMEOUT 900
-                       PASS_REGULAR_EXPRESSION "check_multires: ok \\(not-outside\\)")
+                       PASS_REGULAR_EXPRESSION "P_max \\(paired by seed, 6 pairs.*check_multires: ok \\(not-outside\\)")
 
   # check-multires.py's verdicts on a prepared table (tests/cli/data/multires_levels.csv, 30 or 3
   # seeds a side): +0.2 % at 30 seeds is shown within 2 %; +10 % is shown outside; +1 % at 3 seeds
