@@ -207,17 +207,17 @@ def main_runs(a, table):
                   file=sys.stderr)
             return 2
         (mu, du, hu), (mb, db, hb) = trimmed(xu, a.trim), trimmed(xb, a.trim)
-        if a.paired and mu > 0:
+        if not mu > 0:
+            print(f"check_multires: {a.levels_csv}: {label}: uniform mean {mu} (need > 0)",
+                  file=sys.stderr)
+            return 2
+        if a.paired:
             rel, se, df, lo, hi, verdict, r = paired(xu, xb, a.tolerance, a.critical)
             print(f"{label} ({how}): uniform {mu * scale:.4g} {unit}, band {mb * scale:.4g} "
                   f"{unit}, correlation {r:+.3f}, "
                   + interval_text(rel, se, df, lo, hi, verdict, a.tolerance, a.critical))
             results.append((label, verdict, lo, hi))
             continue
-        if not mu > 0:
-            print(f"check_multires: {a.levels_csv}: {label}: uniform mean {mu} (need > 0)",
-                  file=sys.stderr)
-            return 2
         rel, se, df, lo, hi, verdict = welch(mu, du, hu, mb, db, hb, a.tolerance, a.critical)
         print(f"{label} ({how}): uniform {mu * scale:.4g} {unit} (n {len(xu)}, {hu} kept), "
               f"band {mb * scale:.4g} {unit} (n {len(xb)}, {hb} kept), "

@@ -55,8 +55,9 @@ double Random::uniform()
 
 namespace
 {
-// Overlap "forces" for radii r: d_i = -sum_j (overlap_ij / 2) n_ij (Eq. 22). Returns the
-// largest overlap of a pair that can move (not both frozen).
+// Overlap "forces" for radii r: d_i = -sum_j (overlap_ij / 2) n_ij (Eq. 22), none on frozen
+// particles (a carved band). Returns the largest overlap of a pair that can move (not both
+// frozen).
 double overlap_forces(const std::vector<Vec3>&         pos,
                       const std::vector<double>&       r,
                       const NeighborList&              list,
@@ -82,7 +83,7 @@ double overlap_forces(const std::vector<Vec3>&         pos,
           mx = std::max(mx, ov);
       }
     }
-    f[i] = d;
+    f[i] = frozen.empty() || !frozen[i] ? d : Vec3{};
   }
   return mx;
 }
@@ -113,11 +114,6 @@ struct Fire
       c.assign(n, 0);
     }
     const double mx = overlap_forces(pos, r, list, f, threads, frozen);
-    // Frozen particles (a carved band) feel no force and do not move.
-    if (!frozen.empty())
-      for (long i = 0; i < n; ++i)
-        if (frozen[i])
-          f[i] = Vec3{};
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (long i = 0; i < n; ++i)
     {
@@ -152,7 +148,7 @@ struct Fire
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (long i = 0; i < n; ++i)
     {
-      if (!frozen.empty() && frozen[i])
+      if (!frozen.empty() && frozen[i]) // frozen particles do not move
         continue;
       Vec3       vi = (1 - alpha) * v[i] + mix * f[i] + dt * f[i];
       const Vec3 q  = shape.project(pos[i] + dt * vi, r[i]);
