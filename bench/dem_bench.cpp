@@ -1,24 +1,34 @@
 // DEM speed benchmark (issue 5): the time loop of a fixed scene (default: the uniform coarse C-8
 // packing, data/scenes/ccnbd-c8-level1.toml: 1.20-1.34 mm, kerf 2.8 mm, the packing the report's
 // ccnbd-c8-coarse.toml had before it took fine particles in the ligament band, so that speeds
-// stay comparable with the earlier measurements) for a fixed number of steps from the start of loading, at 1
-// and 2 threads side by side. Counters: particle_steps/s (particles x steps per wall second) and
-// bond_updates/s (bonds x steps per wall second), and particle_steps/cpu_s (per second of CPU
-// time of all threads of the process: the figure that survives a shared machine, where the wall
-// rate measures the load of the others). The packing is built once, outside the timing.
+// stay comparable with the earlier measurements) for a fixed number of steps from the start of
+// loading, at 1 and 2 threads side by side. Counters: particle_steps/s (particles x steps per wall
+// second) and bond_updates/s (bonds x steps per wall second), and particle_steps/cpu_s (per second
+// of CPU time of all threads of the process: the figure that survives a shared machine, where the
+// wall rate measures the load of the others). The packing is built once, outside the timing.
 //
-//   build-x/bench/dem_bench [--scene FILE] [--steps N] [--threads-max T] [benchmark flags]
+//   build-x/bench/dem_bench [--scene FILE] [--from CHECKPOINT] [--steps N] [--threads-max T]
+//                           [benchmark flags]
+//
+// --from: each iteration starts from the state of a checkpoint that `ccnbd dem run` wrote for
+// the same scene (OUT/checkpoints/step_*.bin; the scene is still packed, for the arrays): the
+// loop where bonds break and cracks open, not only the elastic start.
 //
 // Results do not depend on the thread count (tested in tests/dem); only the speed does.
+#include "ccnbd/dem/checkpoint_io.hpp"
 #include "ccnbd/dem/scene.hpp"
 #include "ccnbd/dem/simulation.hpp"
 
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <ctime>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -26,6 +36,8 @@ namespace
 {
 std::string scene_path = CCNBD_SOURCE_DIR "/data/scenes/ccnbd-c8-level1.toml";
 long        n_steps    = 1000;
+std::string from_path;  ///< checkpoint to start each iteration from (empty: the scene's start)
+std::string from_state; ///< its bytes, read once
 
 double process_cpu_seconds()
 {
@@ -47,6 +59,18 @@ const ccnbd::dem::Specimen3D& specimen()
   return *s;
 }
 
+// The state of the --from checkpoint, in the run checkpoint's layout (dem/src/run.cpp: header,
+// scene hash, simulation state; the hash is not checked here, the state's sizes are).
+void load_from(ccnbd::dem::Simulation& sim, int threads)
+{
+  std::istringstream is(from_state);
+  ccnbd::dem::io::get_header(is, "ccnbd-dem-run", 2);
+  std::uint64_t hash = 0;
+  ccnbd::dem::io::get_pod(is, hash);
+  sim.load(is);
+  sim.set_threads(threads);
+}
+
 void BM_DemTimeLoop(benchmark::State& state)
 {
   const auto& sp      = specimen();
@@ -57,6 +81,8 @@ void BM_DemTimeLoop(benchmark::State& state)
   {
     state.PauseTiming();
     ccnbd::dem::Simulation sim(sp.particles, sp.bonds, sp.contact, options, sp.platens);
+    if (!from_state.empty())
+      load_from(sim, options.threads);
     state.ResumeTiming();
     const double c0 = process_cpu_seconds();
     sim.run(n_steps);
@@ -82,6 +108,8 @@ int main(int argc, char** argv)
     const std::string a = argv[i];
     if (a == "--scene" && i + 1 < argc)
       scene_path = argv[++i];
+    else if (a == "--from" && i + 1 < argc)
+      from_path = argv[++i];
     else if (a == "--steps" && i + 1 < argc)
       n_steps = std::atol(argv[++i]);
     else if (a == "--threads-max" && i + 1 < argc)
@@ -89,7 +117,8 @@ int main(int argc, char** argv)
     else
     {
       std::cerr << "dem_bench: unknown argument '" << a
-                << "' (valid: --scene FILE, --steps N >= 1, --threads-max T >= 1, and the "
+                << "' (valid: --scene FILE, --from CHECKPOINT, --steps N >= 1, --threads-max T >= "
+                   "1, and the "
                    "--benchmark_* flags)\n";
       return 2;
     }
@@ -103,6 +132,24 @@ int main(int argc, char** argv)
   try
   {
     specimen();
+    if (!from_path.empty())
+    {
+      std::ifstream is(from_path, std::ios::binary);
+      if (!is)
+        throw std::runtime_error("--from: cannot open checkpoint '" + from_path + "'");
+      from_state.assign(std::istreambuf_iterator<char>(is), std::istreambuf_iterator<char>());
+      const auto&            sp = specimen();
+      ccnbd::dem::Simulation probe(sp.particles, sp.bonds, sp.contact, sp.options, sp.platens);
+      try
+      {
+        load_from(probe, 1);
+      }
+      catch (const std::exception& e)
+      {
+        throw std::runtime_error("--from: '" + from_path + "' is not a checkpoint of " +
+                                 scene_path + ": " + e.what());
+      }
+    }
   }
   catch (const std::exception& e)
   {

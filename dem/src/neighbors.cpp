@@ -4,6 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace ccnbd::dem
 {
 namespace
@@ -109,31 +113,45 @@ NeighborList neighbors_cell_list(const std::vector<Vec3>&         pos,
     const double c = radius[i] + radius[j] + skin;
     return norm2(pos[i] - pos[j]) < c * c;
   };
-  // Pass 1: counts; pass 2: sorted fill. Each particle writes only its own row.
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (long i = 0; i < n; ++i)
+  // One pass: each thread lists the rows of its static range of particles (sorted) in a buffer
+  // of its own, then the rows are copied into place after the prefix sum of their lengths. The
+  // list is the same as a count pass and a fill pass would give (each distance is computed once).
+  const int                              nt = std::max(1, threads);
+  std::vector<std::vector<std::int32_t>> buf(nt);
+#pragma omp parallel num_threads(nt)
   {
-    std::int64_t c = 0;
-    if (!(skip && (*skip)[i]))
-      visit_candidates(g, pos[i], [&](std::int32_t j) { c += (j != i && within(i, j)); });
-    out.start[i + 1] = c;
+#ifdef _OPENMP
+    const int t = omp_get_thread_num();
+#else
+    const int t = 0;
+#endif
+    auto& b = buf[t];
+#pragma omp for schedule(static)
+    for (long i = 0; i < n; ++i)
+    {
+      const std::size_t b0 = b.size();
+      if (!(skip && (*skip)[i]))
+        visit_candidates(g,
+                         pos[i],
+                         [&](std::int32_t j)
+                         {
+                           if (j != i && within(i, j))
+                             b.push_back(j);
+                         });
+      std::sort(b.begin() + static_cast<std::ptrdiff_t>(b0), b.end());
+      out.start[i + 1] = static_cast<std::int64_t>(b.size() - b0);
+    }
   }
   for (long i = 0; i < n; ++i)
     out.start[i + 1] += out.start[i];
   out.j.resize(out.start[n]);
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (long i = 0; i < n; ++i)
+  // Thread t's rows are one ascending range of particles, so its buffer is one range of out.j;
+  // the ranges follow in thread order.
+  std::int64_t at = 0;
+  for (int t = 0; t < nt; ++t)
   {
-    std::int64_t k = out.start[i];
-    if (!(skip && (*skip)[i]))
-      visit_candidates(g,
-                     pos[i],
-                     [&](std::int32_t j)
-                     {
-                       if (j != i && within(i, j))
-                         out.j[k++] = j;
-                     });
-    std::sort(out.j.begin() + out.start[i], out.j.begin() + out.start[i + 1]);
+    std::copy(buf[t].begin(), buf[t].end(), out.j.begin() + at);
+    at += static_cast<std::int64_t>(buf[t].size());
   }
   return out;
 }

@@ -141,32 +141,54 @@ void Simulation::rebuild_contacts()
 // Only pairs without an intact bond can touch as contacts (Sect. 3): the contact loop and the
 // gather see those alone (a pair whose bond breaks joins them at once, handle_breaks()). The
 // order of the non-zero terms in each particle's sum is the same as over all pairs.
+// Each particle's segment of cadj_ has room for all its candidate pairs; the first
+// cadj_count_[i] entries are the active ones, ascending, so that a break adds its pair in place
+// (activate_contact()) instead of rebuilding the lists.
 void Simulation::build_contact_adjacency()
 {
   const std::size_t m = c_.size();
   const std::size_t n = p_.size();
   cact_.clear();
+  bond_pair_.assign(b_.size(), -1);
+  cadj_start_.assign(n + 1, 0);
   for (std::size_t k = 0; k < m; ++k)
+  {
     if (c_.bond[k] < 0 || !b_.intact[c_.bond[k]])
       cact_.push_back(static_cast<std::int32_t>(k));
-  cadj_start_.assign(n + 1, 0);
-  for (const std::int32_t k : cact_)
-  {
+    else
+      bond_pair_[c_.bond[k]] = static_cast<std::int32_t>(k);
     ++cadj_start_[c_.i[k] + 1];
     ++cadj_start_[c_.j[k] + 1];
   }
   for (std::size_t i = 0; i < n; ++i)
     cadj_start_[i + 1] += cadj_start_[i];
   cadj_.resize(cadj_start_[n]);
-  std::vector<std::int64_t> fill(cadj_start_.begin(), cadj_start_.end() - 1);
+  cadj_count_.assign(n, 0);
   for (const std::int32_t k : cact_)
   {
-    cadj_[fill[c_.i[k]]++] = 2 * k;
-    cadj_[fill[c_.j[k]]++] = 2 * k + 1;
+    cadj_[cadj_start_[c_.i[k]] + cadj_count_[c_.i[k]]++] = 2 * k;
+    cadj_[cadj_start_[c_.j[k]] + cadj_count_[c_.j[k]]++] = 2 * k + 1;
   }
   cout_.assign(m, {});
   ce_.assign(m, 0);
   cslip_.assign(m, 0);
+}
+
+// The candidate pair k (its bond just broke) joins the contacts: into cact_ and into the active
+// part of both particles' adjacency segments, each kept ascending. Its output slots hold zeros
+// (a bonded pair is never computed as a contact), as after build_contact_adjacency().
+void Simulation::activate_contact(std::int32_t k)
+{
+  cact_.insert(std::lower_bound(cact_.begin(), cact_.end(), k), k);
+  for (const std::int32_t entry : {2 * k, 2 * k + 1})
+  {
+    const std::int32_t q   = entry & 1 ? c_.j[k] : c_.i[k];
+    std::int32_t*      seg = cadj_.data() + cadj_start_[q];
+    std::int32_t       e   = cadj_count_[q]++;
+    for (; e > 0 && (seg[e - 1] >> 1) > k; --e)
+      seg[e] = seg[e - 1];
+    seg[e] = entry;
+  }
 }
 
 // Bond law (Eqs. 12-17) for every intact bond; the bonds that reach their strength are listed
@@ -260,7 +282,14 @@ void Simulation::handle_breaks()
     --nbond_intact_[j];
     ++n_broken_;
   }
-  build_contact_adjacency(); // the pairs of the broken bonds become contacts now
+  // The pairs of the broken bonds become contacts now (those in the candidate list; the others
+  // join at the next rebuild).
+  if (opt_.reference_contact_paths)
+    build_contact_adjacency();
+  else
+    for (const Break& br : all)
+      if (bond_pair_[br.bond] >= 0)
+        activate_contact(bond_pair_[br.bond]);
 }
 
 // Contacts of the pairs without an intact bond (Eqs. 7-10). A pair that was not touching holds
@@ -361,7 +390,12 @@ void Simulation::compute_platens()
 //   v(n+1/2) = v(n-1/2) + dt (F + F_d)/m,  F_d,k = -alpha |F_k| sgn(v_k(n-1/2)),
 //   x(n+1) = x(n) + dt v(n+1/2); the same for rotation with M, I and omega.
 // One pass: the gather of particle i reads only interaction slots, never another particle's
-// position or velocity, so i can move at once.
+// position or velocity, so i can move at once. Of the candidate contacts it reads only the
+// touching ones (a one-byte flag each): the others' slots hold zeros, and in the paper-size
+// scenes those scattered 72-byte reads were a quarter of the step (docs/dem-calibration.md
+// Sect. 2). Skipping a zero changes no bit of the sum, except that a partial sum of -0 stays -0
+// where adding +0 would give +0, which changes nothing downstream (tested against
+// SimulationOptions::reference_contact_paths: DemSimulation.FastContactPathsGiveTheSameBits).
 void Simulation::gather_and_integrate()
 {
   const long    n  = static_cast<long>(p_.size());
@@ -369,23 +403,30 @@ void Simulation::gather_and_integrate()
   const bool    pl = platens_.enabled;
   ThreadScratch& t = ts_[thread_id()];
   t.escaped.clear();
+  const std::uint8_t* touching = c_.touching.data();
   double moved = 0;
 #pragma omp for schedule(static)
   for (long i = 0; i < n; ++i)
   {
     Vec3 F = pl ? pf_[i] : Vec3{}, M = pl ? pm_[i] : Vec3{};
     // Adjacency entry = 2 * pair + (1 if i is the pair's second particle): bonds, then contacts.
-    const auto gather = [&](const auto& start, const auto& adj, const auto& out)
+    const auto gather = [&](std::int64_t        e0,
+                            std::int64_t        e1,
+                            const auto&         adj,
+                            const auto&         out,
+                            const std::uint8_t* live)
     {
       // Without a branch on the side (it alternates unpredictably): the force enters with the
       // sign +1 (second particle) or -1 (first), exact in IEEE arithmetic (F + (-f) = F - f), and
       // the moment is m[side].
-      for (std::int64_t e = start[i]; e < start[i + 1]; ++e)
+      for (std::int64_t e = e0; e < e1; ++e)
       {
         const std::int32_t a_e  = adj[e];
+        if (live && !live[a_e >> 1])
+          continue;
         const int          side = a_e & 1;
         const PairOut&     o    = out[a_e >> 1];
-        const double       sg   = side ? 1.0 : -1.0;
+        const double       sg   = static_cast<double>(2 * side - 1); // +-1 without a branch
         const Vec3&        mo   = o.m[side];
         F.x += sg * o.f.x;
         F.y += sg * o.f.y;
@@ -393,8 +434,12 @@ void Simulation::gather_and_integrate()
         M += mo;
       }
     };
-    gather(badj_start_, badj_, bout_);
-    gather(cadj_start_, cadj_, cout_);
+    gather(badj_start_[i], badj_start_[i + 1], badj_, bout_, nullptr);
+    gather(cadj_start_[i],
+           cadj_start_[i] + cadj_count_[i],
+           cadj_,
+           cout_,
+           opt_.reference_contact_paths ? nullptr : touching);
     p_.force[i]  = F;
     p_.torque[i] = M;
     if (removed_[i])

@@ -1,8 +1,10 @@
 // The time loop: energy conservation without damping, cell list == brute force, the same bits
-// for 1 and 2 threads, restart == continuous, clear errors instead of NaNs, and the removal of
-// loose fragments with their kinetic energy booked.
+// for 1 and 2 threads, fast contact paths == simple ones, the recorded bits of a plain build,
+// restart == continuous, clear errors instead of NaNs, and the removal of loose fragments with
+// their kinetic energy booked.
 #include "ccnbd/dem/neighbors.hpp"
 #include "ccnbd/dem/packing.hpp"
+#include "ccnbd/dem/scene.hpp"
 #include "ccnbd/dem/simulation.hpp"
 
 #include <gtest/gtest.h>
@@ -144,6 +146,67 @@ TEST(DemSimulation, OneAndTwoThreadsGiveTheSameBits)
   expect_same_bits(x, y);
   for (std::size_t k = 0; k < x.events().size(); ++k)
     EXPECT_EQ(x.events()[k].id_i, y.events()[k].id_i);
+}
+
+// The fast contact paths (a broken pair joins the contact lists in place; the gather reads only
+// the touching contacts' slots) against the simple ones (lists rebuilt at every break, every
+// candidate's slot read): the same bits over a Brazilian test of the tiny disc through its peak,
+// where bonds break, crack faces touch and open again.
+TEST(DemSimulation, FastContactPathsGiveTheSameBits)
+{
+  const Specimen3D sp =
+      build_specimen(read_scene(CCNBD_SOURCE_DIR "/data/scenes/brazilian-tiny.toml"), 2);
+  SimulationOptions o = sp.options;
+  o.threads           = 2;
+  Simulation x(sp.particles, sp.bonds, sp.contact, o, sp.platens);
+  o.reference_contact_paths = true;
+  Simulation y(sp.particles, sp.bonds, sp.contact, o, sp.platens);
+  long       touching = 0, apart = 0;
+  for (int k = 0; k < 24; ++k)
+  {
+    x.run(500);
+    y.run(500);
+    for (const auto t : x.contacts().touching)
+      (t ? touching : apart) += 1;
+  }
+  std::cout << "broken " << x.broken_bonds() << " touching " << touching << " apart " << apart
+            << " peak-side force " << x.platen_force() << " N\n";
+  EXPECT_GT(x.broken_bonds(), 100);
+  EXPECT_GT(touching, 300); // both kinds of candidate were there to gather or to skip
+  EXPECT_GT(apart, 1000);
+  expect_same_bits(x, y);
+  EXPECT_EQ(x.platen_force(), y.platen_force());
+  for (std::size_t i = 0; i < x.particles().size(); ++i)
+  {
+    EXPECT_EQ(x.particles().vel[i].x, y.particles().vel[i].x);
+    EXPECT_EQ(x.particles().omega[i].x, y.particles().omega[i].x);
+  }
+}
+
+// The engine's bits are those of the plain build of 172253f (GCC 12 -O3, no -march, before the
+// fast contact paths; values recorded 2026-12-18 with that build): the tiny Brazilian disc, 2
+// threads, 12 000 steps (through its peak, 263 broken bonds). The instruction set
+// (CCNBD_NATIVE), the fast paths and the thread count must leave every bit as it was; a change
+// of the physics, the packing or the compiler that moves one fails here and has to record new
+// values, saying why in its commit.
+TEST(DemSimulation, TinyBrazilianTestKeepsItsRecordedBits)
+{
+  const Specimen3D sp =
+      build_specimen(read_scene(CCNBD_SOURCE_DIR "/data/scenes/brazilian-tiny.toml"), 2);
+  SimulationOptions o = sp.options;
+  o.threads           = 2;
+  Simulation x(sp.particles, sp.bonds, sp.contact, o, sp.platens);
+  x.run(12000);
+  EXPECT_EQ(x.broken_bonds(), 263);
+  ASSERT_EQ(x.events().size(), 263u);
+  EXPECT_EQ(x.platen_force(), 0x1.05bbab9b0b5b2p+3);
+  EXPECT_EQ(x.books().work, 0x1.2414e40908962p-5);
+  EXPECT_EQ(x.books().bond, 0x1.8c247dcb9c0ep-14);
+  EXPECT_EQ(x.books().kinetic, 0x1.fe9d0e5ee28fep-13);
+  EXPECT_EQ(x.books().damping, 0x1.75e826d54bf8fp-6);
+  EXPECT_EQ(x.particles().pos[0].x, -0x1.1bbb8c0220b83p-9);
+  EXPECT_EQ(x.particles().vel[7].y, -0x1.45ebeb7000413p-1);
+  EXPECT_EQ(x.events().back().energy, 0x1.477497a51a138p-13);
 }
 
 TEST(DemSimulation, RestartEqualsContinuous)

@@ -28,6 +28,11 @@ struct SimulationOptions
   double skin          = 0; ///< Verlet-list skin [m]
   int    threads       = 1;
   bool   cell_list     = true; ///< false: brute-force neighbour search (tests)
+  /// true: the simple paths of the contact bookkeeping (tests): the contact lists are rebuilt
+  /// whenever a bond breaks, and the force gather reads the output slot of every candidate
+  /// contact, touching or not. false: a broken pair joins the lists in place, and the gather
+  /// reads only the touching contacts (the others hold zeros). The same bits either way.
+  bool   reference_contact_paths = false;
   double safety_factor = 0;    ///< only reported in messages
 };
 
@@ -133,6 +138,7 @@ private:
   void rebuild_contacts();
   void build_contact_adjacency();
   void build_bond_adjacency();
+  void activate_contact(std::int32_t k);
   // The phases of a step. Those marked (for) hold an orphaned `omp for` and run inside the one
   // parallel region of step(); the others run on one thread.
   void compute_bonds();          // (for) bond law, breaking bonds listed per thread
@@ -170,6 +176,7 @@ private:
   std::vector<double>        be_, ce_, cslip_;
   std::vector<BondConstants> bc_;   ///< per bond, from b_ (derived, not checkpointed)
   std::vector<std::int32_t>  cact_; ///< contacts whose pair has no intact bond, ascending
+  std::vector<std::int32_t>  bond_pair_;  ///< per bond: its pair in c_ while intact, -1 if none
   double                     moved2_ = 0; ///< largest squared move since the list was built
   double                     e_bond_ = 0; ///< energy scale of the run-time check [J]
   // Per-particle results.
@@ -178,6 +185,7 @@ private:
   // CSR adjacency: interactions of each particle, in fixed order; entry = 2 * index + side.
   std::vector<std::int64_t> badj_start_, cadj_start_;
   std::vector<std::int32_t> badj_, cadj_;
+  std::vector<std::int32_t> cadj_count_;   ///< active entries of each particle's cadj_ segment
   std::vector<std::int32_t> nbond_intact_; ///< intact bonds per particle (derived)
   std::vector<std::uint8_t> removed_;      ///< removed loose fragments (checkpointed)
   // Per-thread results of the parallel phases (thread t writes slot t only).
