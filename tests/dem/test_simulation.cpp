@@ -75,6 +75,21 @@ Assembly assembly_with_projectile(double speed, std::size_t* projectile = nullpt
   return a;
 }
 
+// The tiny Brazilian test scene with platens (data/scenes/brazilian-tiny.toml), and a 2-thread
+// simulation of it with the fast or the simple (reference) contact paths.
+Specimen3D tiny_brazilian()
+{
+  return build_specimen(read_scene(CCNBD_SOURCE_DIR "/data/scenes/brazilian-tiny.toml"), 2);
+}
+
+Simulation tiny_sim(const Specimen3D& sp, bool reference_contact_paths)
+{
+  SimulationOptions o       = sp.options;
+  o.threads                 = 2;
+  o.reference_contact_paths = reference_contact_paths;
+  return Simulation(sp.particles, sp.bonds, sp.contact, o, sp.platens);
+}
+
 void expect_same_bits(const Simulation& x, const Simulation& y)
 {
   ASSERT_EQ(x.particles().size(), y.particles().size());
@@ -154,13 +169,8 @@ TEST(DemSimulation, OneAndTwoThreadsGiveTheSameBits)
 // where bonds break, crack faces touch and open again.
 TEST(DemSimulation, FastContactPathsGiveTheSameBits)
 {
-  const Specimen3D sp =
-      build_specimen(read_scene(CCNBD_SOURCE_DIR "/data/scenes/brazilian-tiny.toml"), 2);
-  SimulationOptions o = sp.options;
-  o.threads           = 2;
-  Simulation x(sp.particles, sp.bonds, sp.contact, o, sp.platens);
-  o.reference_contact_paths = true;
-  Simulation y(sp.particles, sp.bonds, sp.contact, o, sp.platens);
+  const Specimen3D sp = tiny_brazilian();
+  Simulation       x = tiny_sim(sp, false), y = tiny_sim(sp, true);
   long       touching = 0, apart = 0;
   for (int k = 0; k < 24; ++k)
   {
@@ -191,11 +201,7 @@ TEST(DemSimulation, FastContactPathsGiveTheSameBits)
 // values, saying why in its commit.
 TEST(DemSimulation, TinyBrazilianTestKeepsItsRecordedBits)
 {
-  const Specimen3D sp =
-      build_specimen(read_scene(CCNBD_SOURCE_DIR "/data/scenes/brazilian-tiny.toml"), 2);
-  SimulationOptions o = sp.options;
-  o.threads           = 2;
-  Simulation x(sp.particles, sp.bonds, sp.contact, o, sp.platens);
+  Simulation x = tiny_sim(tiny_brazilian(), false);
   x.run(12000);
   EXPECT_EQ(x.broken_bonds(), 263);
   ASSERT_EQ(x.events().size(), 263u);
