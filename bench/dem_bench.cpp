@@ -117,9 +117,8 @@ int main(int argc, char** argv)
     else
     {
       std::cerr << "dem_bench: unknown argument '" << a
-                << "' (valid: --scene FILE, --from CHECKPOINT, --steps N >= 1, --threads-max T >= "
-                   "1, and the "
-                   "--benchmark_* flags)\n";
+                << "' (valid: --scene FILE, --from CHECKPOINT, --steps N >= 1, "
+                   "--threads-max T >= 1, and the --benchmark_* flags)\n";
       return 2;
     }
   }
