@@ -1,5 +1,6 @@
 #include "ccnbd/dem/simulation.hpp"
 
+#include "bond_lanes.hpp"
 #include "simulation_format.hpp"
 
 #include <algorithm>
@@ -192,13 +193,23 @@ void Simulation::activate_contact(std::int32_t k)
 }
 
 // Bond law (Eqs. 12-17) for every intact bond; the bonds that reach their strength are listed
-// per thread (static schedule: thread t holds one ascending range of bonds).
+// per thread (static schedule: thread t holds one ascending range of bonds). The fast path
+// takes lanes::W bonds at a time through the same law in SIMD lanes (bond_lanes.hpp: the same
+// bits); the reference path (SimulationOptions::reference_paths) one bond at a time.
 void Simulation::compute_bonds()
 {
-  const long     nb     = static_cast<long>(b_.size());
-  const double   dt     = opt_.dt;
-  auto&          breaks = ts_[thread_id()].breaks;
+  auto& breaks = ts_[thread_id()].breaks;
   breaks.clear();
+  if (opt_.reference_paths)
+    compute_bonds_one_by_one(breaks);
+  else
+    compute_bonds_in_lanes(breaks);
+}
+
+void Simulation::compute_bonds_one_by_one(std::vector<Break>& breaks)
+{
+  const long   nb = static_cast<long>(b_.size());
+  const double dt = opt_.dt;
 #pragma omp for schedule(static)
   for (long k = 0; k < nb; ++k)
   {
@@ -215,7 +226,7 @@ void Simulation::compute_bonds()
                                         p_.omega[j],
                                         dt);
     BondForces      s{b_.fn[k], b_.fs[k], b_.mt[k], b_.mb[k]};
-    const PairForce f = ParallelBondLaw::compute_fast(kin, bc_[k], s);
+    const PairForce      f = ParallelBondLaw::compute_fast(kin, bc_.at(k), s);
     b_.fn[k]          = s.fn;
     b_.fs[k]          = s.fs;
     b_.mt[k]          = s.mt;
@@ -224,6 +235,76 @@ void Simulation::compute_bonds()
     be_[k]            = f.energy;
     if (!(f.breaking < 1.0)) // a NaN index breaks too (the energy check then stops the run)
       breaks.push_back({static_cast<std::int32_t>(k), f.mode});
+  }
+}
+
+void Simulation::compute_bonds_in_lanes(std::vector<Break>& breaks)
+{
+  using lanes::W;
+  const long   nb = static_cast<long>(b_.size());
+  const long   nt = (nb + W - 1) / W;
+  const double dt = opt_.dt;
+#pragma omp for schedule(static)
+  for (long t = 0; t < nt; ++t)
+  {
+    // Lane l holds bond k0 + l; past the last bond the lanes repeat it and write nothing.
+    const long       k0 = t * W;
+    long             kl[W];
+    lanes::BondInput in;
+    for (int l = 0; l < W; ++l)
+    {
+      const long         k = kl[l] = std::min(k0 + l, nb - 1);
+      const std::int32_t i = b_.i[k], j = b_.j[k];
+      const auto         put = [l](lanes::V3& v, const Vec3& x)
+      {
+        v.x[l] = x.x;
+        v.y[l] = x.y;
+        v.z[l] = x.z;
+      };
+      put(in.xi, p_.pos[i]);
+      put(in.xj, p_.pos[j]);
+      put(in.vi, p_.vel[i]);
+      put(in.vj, p_.vel[j]);
+      put(in.wi, p_.omega[i]);
+      put(in.wj, p_.omega[j]);
+      put(in.fs, b_.fs[k]);
+      put(in.mb, b_.mb[k]);
+      in.ri[l]          = p_.radius[i];
+      in.rj[l]          = p_.radius[j];
+      in.fn[l]          = b_.fn[k];
+      in.mt[l]          = b_.mt[k];
+      in.L0[l]          = bc_.L0[k];
+      in.knA[l]         = bc_.knA[k];
+      in.ksA[l]         = bc_.ksA[k];
+      in.knI[l]         = bc_.knI[k];
+      in.ksJ[l]         = bc_.ksJ[k];
+      in.inv_knA[l]     = bc_.inv_knA[k];
+      in.inv_ksA[l]     = bc_.inv_ksA[k];
+      in.inv_knI[l]     = bc_.inv_knI[k];
+      in.inv_ksJ[l]     = bc_.inv_ksJ[k];
+      in.invA[l]        = bc_.invA[k];
+      in.R_I[l]         = bc_.R_I[k];
+      in.R_J[l]         = bc_.R_J[k];
+      in.inv_sigma_c[l] = bc_.inv_sigma_c[k];
+      in.tau_c[l]       = bc_.tau_c[k];
+      in.tan_phi[l]     = bc_.tan_phi[k];
+    }
+    const lanes::BondOutput o = lanes::bond_law(in, dt);
+    for (int l = 0; l < W; ++l)
+    {
+      const long k = kl[l];
+      if (k != k0 + l || !b_.intact[k])
+        continue;
+      const auto get = [l](const lanes::V3& v) { return Vec3{v.x[l], v.y[l], v.z[l]}; };
+      b_.fn[k]       = o.fn[l];
+      b_.fs[k]       = get(o.fs);
+      b_.mt[k]       = o.mt[l];
+      b_.mb[k]       = get(o.mb);
+      bout_[k]       = {get(o.f_j), {get(o.m_i), get(o.m_j)}};
+      be_[k]         = o.energy[l];
+      if (!(o.breaking[l] < 1.0))
+        breaks.push_back({static_cast<std::int32_t>(k), o.tensile[l] ? 1 : 2});
+    }
   }
 }
 
@@ -284,7 +365,7 @@ void Simulation::handle_breaks()
   }
   // The pairs of the broken bonds become contacts now (those in the candidate list; the others
   // join at the next rebuild).
-  if (opt_.reference_contact_paths)
+  if (opt_.reference_paths)
     build_contact_adjacency();
   else
     for (const Break& br : all)
@@ -395,7 +476,7 @@ void Simulation::compute_platens()
 // scenes those scattered 72-byte reads were a quarter of the step (docs/dem-calibration.md
 // Sect. 2). Skipping a zero changes no bit of the sum, except that a partial sum of -0 stays -0
 // where adding +0 would give +0, which changes nothing downstream (tested against
-// SimulationOptions::reference_contact_paths: DemSimulation.FastContactPathsGiveTheSameBits).
+// SimulationOptions::reference_paths: DemSimulation.FastContactPathsGiveTheSameBits).
 void Simulation::gather_and_integrate()
 {
   const long    n  = static_cast<long>(p_.size());
@@ -439,7 +520,7 @@ void Simulation::gather_and_integrate()
            cadj_start_[i] + cadj_count_[i],
            cadj_,
            cout_,
-           opt_.reference_contact_paths ? nullptr : touching);
+           opt_.reference_paths ? nullptr : touching);
     p_.force[i]  = F;
     p_.torque[i] = M;
     if (removed_[i])

@@ -89,8 +89,14 @@ void Simulation::build_bond_adjacency()
   bout_.assign(nbond, {});
   bc_.resize(nbond);
   for (std::size_t k = 0; k < nbond; ++k)
-    bc_[k] = BondConstants::of(
-        {b_.radius[k], b_.length0[k], b_.kn[k], b_.ks[k], b_.sigma_c[k], b_.tau_c[k], b_.tan_phi[k]});
+    bc_.set(k,
+            BondConstants::of({b_.radius[k],
+                               b_.length0[k],
+                               b_.kn[k],
+                               b_.ks[k],
+                               b_.sigma_c[k],
+                               b_.tau_c[k],
+                               b_.tan_phi[k]}));
   be_.assign(nbond, 0);
 }
 

@@ -82,11 +82,11 @@ Specimen3D tiny_brazilian()
   return build_specimen(read_scene(CCNBD_SOURCE_DIR "/data/scenes/brazilian-tiny.toml"), 2);
 }
 
-Simulation tiny_sim(const Specimen3D& sp, bool reference_contact_paths)
+Simulation tiny_sim(const Specimen3D& sp, bool reference_paths)
 {
   SimulationOptions o       = sp.options;
   o.threads                 = 2;
-  o.reference_contact_paths = reference_contact_paths;
+  o.reference_paths         = reference_paths;
   return Simulation(sp.particles, sp.bonds, sp.contact, o, sp.platens);
 }
 

@@ -7,7 +7,9 @@
 
 #include "ccnbd/dem/vec3.hpp"
 
+#include <array>
 #include <cmath>
+#include <vector>
 
 namespace ccnbd::dem
 {
@@ -203,6 +205,79 @@ struct BondConstants
     c.tau_c       = p.tau_c;
     c.tan_phi     = p.tan_phi;
     return c;
+  }
+};
+
+/// The constants of many bonds as structure of arrays: the time loop loads them for several
+/// bonds at once (dem/src/bond_lanes.hpp). at(k) and set(k) convert one bond's.
+struct BondConstantArrays
+{
+  std::vector<double> L0, knA, ksA, knI, ksJ, inv_knA, inv_ksA, inv_knI, inv_ksJ, invA, R_I, R_J,
+      inv_sigma_c, tau_c, tan_phi;
+
+  void resize(std::size_t n)
+  {
+    for (auto* a : fields())
+      a->resize(n);
+  }
+  void set(std::size_t k, const BondConstants& c)
+  {
+    const double v[] = {c.L0,
+                        c.knA,
+                        c.ksA,
+                        c.knI,
+                        c.ksJ,
+                        c.inv_knA,
+                        c.inv_ksA,
+                        c.inv_knI,
+                        c.inv_ksJ,
+                        c.invA,
+                        c.R_I,
+                        c.R_J,
+                        c.inv_sigma_c,
+                        c.tau_c,
+                        c.tan_phi};
+    int          f   = 0;
+    for (auto* a : fields())
+      (*a)[k] = v[f++];
+  }
+  BondConstants at(std::size_t k) const
+  {
+    return {L0[k],
+            knA[k],
+            ksA[k],
+            knI[k],
+            ksJ[k],
+            inv_knA[k],
+            inv_ksA[k],
+            inv_knI[k],
+            inv_ksJ[k],
+            invA[k],
+            R_I[k],
+            R_J[k],
+            inv_sigma_c[k],
+            tau_c[k],
+            tan_phi[k]};
+  }
+
+private:
+  std::array<std::vector<double>*, 15> fields()
+  {
+    return {&L0,
+            &knA,
+            &ksA,
+            &knI,
+            &ksJ,
+            &inv_knA,
+            &inv_ksA,
+            &inv_knI,
+            &inv_ksJ,
+            &invA,
+            &R_I,
+            &R_J,
+            &inv_sigma_c,
+            &tau_c,
+            &tan_phi};
   }
 };
 

@@ -28,11 +28,12 @@ struct SimulationOptions
   double skin          = 0; ///< Verlet-list skin [m]
   int    threads       = 1;
   bool   cell_list     = true; ///< false: brute-force neighbour search (tests)
-  /// true: the simple paths of the contact bookkeeping (tests): the contact lists are rebuilt
-  /// whenever a bond breaks, and the force gather reads the output slot of every candidate
-  /// contact, touching or not. false: a broken pair joins the lists in place, and the gather
-  /// reads only the touching contacts (the others hold zeros). The same bits either way.
-  bool   reference_contact_paths = false;
+  /// true: the simple paths of the time loop (tests): the bond law runs bond by bond (scalar),
+  /// the contact lists are rebuilt whenever a bond breaks, and the force gather reads the
+  /// output slot of every candidate contact, touching or not. false: the bond law runs on
+  /// several bonds at once (SIMD lanes), a broken pair joins the lists in place, and the
+  /// gather reads only the touching contacts (the others hold zeros). The same bits either way.
+  bool   reference_paths = false;
   double safety_factor = 0;    ///< only reported in messages
 };
 
@@ -174,7 +175,7 @@ private:
   };
   std::vector<PairOut>       bout_, cout_;
   std::vector<double>        be_, ce_, cslip_;
-  std::vector<BondConstants> bc_;   ///< per bond, from b_ (derived, not checkpointed)
+  BondConstantArrays         bc_;   ///< per bond, from b_ (derived, not checkpointed)
   std::vector<std::int32_t>  cact_; ///< contacts whose pair has no intact bond, ascending
   std::vector<std::int32_t>  bond_pair_;  ///< per bond: its pair in c_ while intact, -1 if none
   double                     moved2_ = 0; ///< largest squared move since the list was built
@@ -202,6 +203,8 @@ private:
     char                      pad[64];
   };
   std::vector<ThreadScratch> ts_;
+  void compute_bonds_one_by_one(std::vector<Break>& breaks); // the two paths of compute_bonds()
+  void compute_bonds_in_lanes(std::vector<Break>& breaks);
   std::vector<double>        partial_; ///< block sums of the energy terms (partial_sums())
   long                       nblk_b_ = 0, nblk_c_ = 0, nblk_p_ = 0;
   bool                       removed_this_step_ = false;
