@@ -1,6 +1,6 @@
-// `dem_run SCENE OUT_DIR [THREADS]`: the same run as `ccnbd dem run SCENE --out OUT_DIR
-// --threads THREADS` (dem::run_scene), linked against dem/ alone, so that DEM studies
-// (scripts/dem-quasistatic.sh with DEM_RUN=...) do not wait for the FEM build.
+// `dem_run SCENE OUT_DIR [THREADS [CHECKPOINT]]`: the same run as `ccnbd dem run SCENE --out
+// OUT_DIR --threads THREADS [--resume CHECKPOINT]` (dem::run_scene), linked against dem/ alone, so
+// that DEM studies (scripts/dem-quasistatic.sh with DEM_RUN=...) do not wait for the FEM build.
 #include "ccnbd/core/log.hpp"
 #include "ccnbd/dem/run.hpp"
 
@@ -11,16 +11,18 @@
 
 int main(int argc, char** argv)
 {
-  if (argc < 3 || argc > 4)
+  if (argc < 3 || argc > 5)
   {
-    std::cerr << "usage: dem_run SCENE OUT_DIR [THREADS]\n";
+    std::cerr << "usage: dem_run SCENE OUT_DIR [THREADS [CHECKPOINT]]\n";
     return 2;
   }
   try
   {
     ccnbd::dem::RunOptions o;
     o.out_dir      = argv[2];
-    o.threads      = argc == 4 ? std::atoi(argv[3]) : 1;
+    o.threads      = argc >= 4 ? std::atoi(argv[3]) : 1;
+    if (argc == 5)
+      o.resume = argv[4];
     o.command_line = std::string("dem_run ") + argv[1] + " " + argv[2];
     ccnbd::dem::run_scene(argv[1], o);
   }

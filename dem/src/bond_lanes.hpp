@@ -7,7 +7,10 @@
 // check become per-lane selects. W is 8 with AVX-512, 4 with AVX, 2 otherwise.
 #pragma once
 
+#include "ccnbd/dem/laws.hpp"
+
 #include <cstdint>
+#include <cstring>
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
@@ -151,5 +154,82 @@ inline BondOutput bond_law(const BondInput& in, double dt)
   o.breaking = bs > bt ? bs : bt;
   o.tensile  = bt >= bs;
   return o;
+}
+
+inline void put(V3& v, int l, const Vec3& x)
+{
+  v.x[l] = x.x;
+  v.y[l] = x.y;
+  v.z[l] = x.z;
+}
+inline Vec3 get(const V3& v, int l)
+{
+  return {v.x[l], v.y[l], v.z[l]};
+}
+
+/// All lanes of `in` take the constants of tile t (one vector load per field).
+inline void load_constants(BondInput& in, const BondConstantArrays& c, long t)
+{
+  vd* const dst[BondConstantArrays::kFields] = {&in.L0,
+                                                &in.knA,
+                                                &in.ksA,
+                                                &in.knI,
+                                                &in.ksJ,
+                                                &in.inv_knA,
+                                                &in.inv_ksA,
+                                                &in.inv_knI,
+                                                &in.inv_ksJ,
+                                                &in.invA,
+                                                &in.R_I,
+                                                &in.R_J,
+                                                &in.inv_sigma_c,
+                                                &in.tau_c,
+                                                &in.tan_phi};
+  for (int f = 0; f < BondConstantArrays::kFields; ++f)
+    std::memcpy(dst[f], c.field(t, f), sizeof(vd));
+}
+
+/// Lane l of `in` takes a pair's particles (i, j) and the bond's force state.
+inline void put_pair(BondInput&        in,
+                     int               l,
+                     const Vec3&       xi,
+                     const Vec3&       xj,
+                     double            ri,
+                     double            rj,
+                     const Vec3&       vi,
+                     const Vec3&       vj,
+                     const Vec3&       wi,
+                     const Vec3&       wj,
+                     const BondForces& s)
+{
+  put(in.xi, l, xi);
+  put(in.xj, l, xj);
+  put(in.vi, l, vi);
+  put(in.vj, l, vj);
+  put(in.wi, l, wi);
+  put(in.wj, l, wj);
+  in.ri[l] = ri;
+  in.rj[l] = rj;
+  in.fn[l] = s.fn;
+  in.mt[l] = s.mt;
+  put(in.fs, l, s.fs);
+  put(in.mb, l, s.mb);
+}
+
+/// Lane l's updated force state and its PairForce (as compute_fast() returns them).
+inline BondForces state(const BondOutput& o, int l)
+{
+  return {o.fn[l], get(o.fs, l), o.mt[l], get(o.mb, l)};
+}
+inline PairForce force(const BondOutput& o, int l)
+{
+  PairForce f;
+  f.f_j      = get(o.f_j, l);
+  f.m_i      = get(o.m_i, l);
+  f.m_j      = get(o.m_j, l);
+  f.energy   = o.energy[l];
+  f.breaking = o.breaking[l];
+  f.mode     = o.tensile[l] ? 1 : 2;
+  return f;
 }
 } // namespace ccnbd::dem::lanes

@@ -206,6 +206,21 @@ void Simulation::compute_bonds()
     compute_bonds_in_lanes(breaks);
 }
 
+// Bond k's results into the bond and output arrays; a bond that reaches its strength (a NaN
+// index too: the energy check then stops the run) is listed in `breaks`.
+[[gnu::always_inline]] inline void
+Simulation::store_bond(long k, const BondForces& s, const PairForce& f, std::vector<Break>& breaks)
+{
+  b_.fn[k] = s.fn;
+  b_.fs[k] = s.fs;
+  b_.mt[k] = s.mt;
+  b_.mb[k] = s.mb;
+  bout_[k] = {f.f_j, {f.m_i, f.m_j}};
+  be_[k]   = f.energy;
+  if (!(f.breaking < 1.0))
+    breaks.push_back({static_cast<std::int32_t>(k), f.mode});
+}
+
 void Simulation::compute_bonds_one_by_one(std::vector<Break>& breaks)
 {
   const long   nb = static_cast<long>(b_.size());
@@ -215,8 +230,8 @@ void Simulation::compute_bonds_one_by_one(std::vector<Break>& breaks)
   {
     if (!b_.intact[k])
       continue;
-    const std::int32_t   i = b_.i[k], j = b_.j[k];
-    const auto           kin = PairKinematics::of(p_.pos[i],
+    const std::int32_t i = b_.i[k], j = b_.j[k];
+    const auto         kin = PairKinematics::of(p_.pos[i],
                                         p_.pos[j],
                                         p_.radius[i],
                                         p_.radius[j],
@@ -225,16 +240,9 @@ void Simulation::compute_bonds_one_by_one(std::vector<Break>& breaks)
                                         p_.omega[i],
                                         p_.omega[j],
                                         dt);
-    BondForces      s{b_.fn[k], b_.fs[k], b_.mt[k], b_.mb[k]};
-    const PairForce      f = ParallelBondLaw::compute_fast(kin, bc_.at(k), s);
-    b_.fn[k]          = s.fn;
-    b_.fs[k]          = s.fs;
-    b_.mt[k]          = s.mt;
-    b_.mb[k]          = s.mb;
-    bout_[k]          = {f.f_j, {f.m_i, f.m_j}};
-    be_[k]            = f.energy;
-    if (!(f.breaking < 1.0)) // a NaN index breaks too (the energy check then stops the run)
-      breaks.push_back({static_cast<std::int32_t>(k), f.mode});
+    BondForces         s{b_.fn[k], b_.fs[k], b_.mt[k], b_.mb[k]};
+    const PairForce    f = ParallelBondLaw::compute_fast(kin, bc_.at(k), s);
+    store_bond(k, s, f, breaks);
   }
 }
 
@@ -247,64 +255,31 @@ void Simulation::compute_bonds_in_lanes(std::vector<Break>& breaks)
 #pragma omp for schedule(static)
   for (long t = 0; t < nt; ++t)
   {
-    // Lane l holds bond k0 + l; past the last bond the lanes repeat it and write nothing.
+    // Lane l holds bond k0 + l; past the last bond the lanes repeat its particles (with zero
+    // constants) and store nothing.
     const long       k0 = t * W;
-    long             kl[W];
     lanes::BondInput in;
     for (int l = 0; l < W; ++l)
     {
-      const long         k = kl[l] = std::min(k0 + l, nb - 1);
+      const long         k = std::min(k0 + l, nb - 1);
       const std::int32_t i = b_.i[k], j = b_.j[k];
-      const auto         put = [l](lanes::V3& v, const Vec3& x)
-      {
-        v.x[l] = x.x;
-        v.y[l] = x.y;
-        v.z[l] = x.z;
-      };
-      put(in.xi, p_.pos[i]);
-      put(in.xj, p_.pos[j]);
-      put(in.vi, p_.vel[i]);
-      put(in.vj, p_.vel[j]);
-      put(in.wi, p_.omega[i]);
-      put(in.wj, p_.omega[j]);
-      put(in.fs, b_.fs[k]);
-      put(in.mb, b_.mb[k]);
-      in.ri[l]          = p_.radius[i];
-      in.rj[l]          = p_.radius[j];
-      in.fn[l]          = b_.fn[k];
-      in.mt[l]          = b_.mt[k];
-      in.L0[l]          = bc_.L0[k];
-      in.knA[l]         = bc_.knA[k];
-      in.ksA[l]         = bc_.ksA[k];
-      in.knI[l]         = bc_.knI[k];
-      in.ksJ[l]         = bc_.ksJ[k];
-      in.inv_knA[l]     = bc_.inv_knA[k];
-      in.inv_ksA[l]     = bc_.inv_ksA[k];
-      in.inv_knI[l]     = bc_.inv_knI[k];
-      in.inv_ksJ[l]     = bc_.inv_ksJ[k];
-      in.invA[l]        = bc_.invA[k];
-      in.R_I[l]         = bc_.R_I[k];
-      in.R_J[l]         = bc_.R_J[k];
-      in.inv_sigma_c[l] = bc_.inv_sigma_c[k];
-      in.tau_c[l]       = bc_.tau_c[k];
-      in.tan_phi[l]     = bc_.tan_phi[k];
+      lanes::put_pair(in,
+                      l,
+                      p_.pos[i],
+                      p_.pos[j],
+                      p_.radius[i],
+                      p_.radius[j],
+                      p_.vel[i],
+                      p_.vel[j],
+                      p_.omega[i],
+                      p_.omega[j],
+                      {b_.fn[k], b_.fs[k], b_.mt[k], b_.mb[k]});
     }
+    lanes::load_constants(in, bc_, t);
     const lanes::BondOutput o = lanes::bond_law(in, dt);
-    for (int l = 0; l < W; ++l)
-    {
-      const long k = kl[l];
-      if (k != k0 + l || !b_.intact[k])
-        continue;
-      const auto get = [l](const lanes::V3& v) { return Vec3{v.x[l], v.y[l], v.z[l]}; };
-      b_.fn[k]       = o.fn[l];
-      b_.fs[k]       = get(o.fs);
-      b_.mt[k]       = o.mt[l];
-      b_.mb[k]       = get(o.mb);
-      bout_[k]       = {get(o.f_j), {get(o.m_i), get(o.m_j)}};
-      be_[k]         = o.energy[l];
-      if (!(o.breaking[l] < 1.0))
-        breaks.push_back({static_cast<std::int32_t>(k), o.tensile[l] ? 1 : 2});
-    }
+    for (int l = 0; l < W && k0 + l < nb; ++l)
+      if (b_.intact[k0 + l])
+        store_bond(k0 + l, lanes::state(o, l), lanes::force(o, l), breaks);
   }
 }
 

@@ -3,6 +3,8 @@
 #include "ccnbd/dem/checkpoint_io.hpp"
 #include "ccnbd/dem/simulation.hpp"
 
+#include "bond_lanes.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -87,7 +89,7 @@ void Simulation::build_bond_adjacency()
       break;
     }
   bout_.assign(nbond, {});
-  bc_.resize(nbond);
+  bc_.resize(nbond, lanes::W);
   for (std::size_t k = 0; k < nbond; ++k)
     bc_.set(k,
             BondConstants::of({b_.radius[k],

@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <vector>
 
 using namespace ccnbd::dem;
 
@@ -204,4 +207,111 @@ TEST(DemBond, FastPathEqualsReferenceLaw)
     EXPECT_TRUE(near(fa.breaking, fb.breaking, fa.breaking));
     EXPECT_EQ(fa.mode, fb.mode);
   }
+}
+
+// The time loop's bond law on SIMD lanes gives the scalar fast path's bits, case by case: random
+// kinematics and states, and the lanes' selects (no shear history, history along the normal,
+// compression with a friction angle, tensile and shear breaks), over a count that leaves a
+// partial last tile.
+TEST(DemBond, LanesGiveTheScalarLawsBits)
+{
+  std::uint64_t s   = 987654321;
+  auto          rnd = [&]
+  {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(s >> 11) * 0x1.0p-53 - 0.5;
+  };
+  auto rvec = [&](double scale) { return Vec3{scale * rnd(), scale * rnd(), scale * rnd()}; };
+  std::vector<BondLaneCase> cases;
+  const long                n = 8 * 125 + 3;
+  for (long t = 0; t < n; ++t)
+  {
+    BondLaneCase b;
+    b.ri             = r * (1 + 0.2 * rnd());
+    b.rj             = r * (1 + 0.2 * rnd());
+    b.xi             = rvec(r);
+    b.xj             = b.xi + Vec3{b.ri + b.rj, 0, 0} + rvec(0.1 * r);
+    b.vi             = rvec(1e-2);
+    b.vj             = rvec(1e-2);
+    b.wi             = rvec(10.0);
+    b.wj             = rvec(10.0);
+    BondProperties q = ParallelBondLaw::make(b.ri,
+                                             b.rj,
+                                             b.ri + b.rj + 0.01 * r * rnd(),
+                                             E,
+                                             ratio,
+                                             1.0,
+                                             sigma_c * (1 + 0.3 * rnd()),
+                                             tau_c);
+    q.tan_phi        = t % 2 ? 0.0 : 1.0 + rnd();
+    b.c              = BondConstants::of(q);
+    b.s              = {q.kn * q.area() * 1e-6 * rnd(), rvec(0.05), 1e-6 * rnd(), rvec(1e-5)};
+    switch (t % 7)
+    {
+    case 1:
+      b.s.fs = {};
+      break; // no shear history (rotate_into_plane returns it)
+    case 2:
+      b.s.mb = {};
+      break;
+    case 3: // history along the normal: its in-plane part is zero, so it is dropped
+      b.xi   = {0, 0, 0};
+      b.xj   = {0.5, 0, 0};
+      b.s.fs = {0.01, 0, 0};
+      b.s.mb = {-1e-6, 0, 0};
+      break;
+    case 4:
+      b.xj = b.xi + Vec3{0.9 * (b.ri + b.rj), 0, 0};
+      break; // compression (Eq. 16a)
+    case 5:
+      b.xj = b.xi + Vec3{1.2 * (b.ri + b.rj), 0, 0};
+      break; // tensile break
+    case 6:
+      b.s.fs = rvec(50.0);
+      break; // shear break
+    default:
+      break;
+    }
+    cases.push_back(b);
+  }
+  std::vector<BondLaneCase>    lanes = cases;
+  const double                 dt    = 1e-8;
+  const std::vector<PairForce> got   = compute_fast_in_lanes(lanes, dt);
+  ASSERT_EQ(got.size(), cases.size());
+  const auto bits = [](double x)
+  {
+    std::uint64_t u;
+    std::memcpy(&u, &x, sizeof u);
+    return u;
+  };
+  int modes[3] = {0, 0, 0}, breaks = 0;
+  for (long t = 0; t < n; ++t)
+  {
+    const BondLaneCase& b = cases[t];
+    const auto      kin   = PairKinematics::of(b.xi, b.xj, b.ri, b.rj, b.vi, b.vj, b.wi, b.wj, dt);
+    BondForces      st    = b.s;
+    const PairForce f     = ParallelBondLaw::compute_fast(kin, b.c, st);
+    const auto&     g     = got[t];
+    const auto&     gs    = lanes[t].s;
+    for (int c = 0; c < 3; ++c)
+    {
+      EXPECT_EQ(bits(f.f_j[c]), bits(g.f_j[c])) << "case " << t;
+      EXPECT_EQ(bits(f.m_i[c]), bits(g.m_i[c])) << "case " << t;
+      EXPECT_EQ(bits(f.m_j[c]), bits(g.m_j[c])) << "case " << t;
+      EXPECT_EQ(bits(st.fs[c]), bits(gs.fs[c])) << "case " << t;
+      EXPECT_EQ(bits(st.mb[c]), bits(gs.mb[c])) << "case " << t;
+    }
+    EXPECT_EQ(bits(st.fn), bits(gs.fn)) << "case " << t;
+    EXPECT_EQ(bits(st.mt), bits(gs.mt)) << "case " << t;
+    EXPECT_EQ(bits(f.energy), bits(g.energy)) << "case " << t;
+    EXPECT_EQ(bits(f.breaking), bits(g.breaking)) << "case " << t;
+    EXPECT_EQ(f.mode, g.mode) << "case " << t;
+    ++modes[f.mode];
+    breaks += !(f.breaking < 1.0);
+  }
+  // The cases reach both modes and both sides of the strength.
+  EXPECT_GT(modes[1], 50);
+  EXPECT_GT(modes[2], 50);
+  EXPECT_GT(breaks, 50);
+  EXPECT_LT(breaks, n - 50);
 }

@@ -7,7 +7,6 @@
 
 #include "ccnbd/dem/vec3.hpp"
 
-#include <array>
 #include <cmath>
 #include <vector>
 
@@ -208,76 +207,65 @@ struct BondConstants
   }
 };
 
-/// The constants of many bonds as structure of arrays: the time loop loads them for several
-/// bonds at once (dem/src/bond_lanes.hpp). at(k) and set(k) convert one bond's.
+/// The constants of many bonds in tiles of `width` bonds (dem/src/bond_lanes.hpp): tile t holds
+/// each field of its bonds side by side, field after field (kFields x width doubles in a row), so
+/// that the time loop loads one field of a tile as one vector from one stream of memory (16
+/// separate arrays at the same page offset overran the first-level cache's ways). Fields in the
+/// order of BondConstants; the lanes past the last bond hold zeros. at(k) and set(k) convert
+/// one bond's constants.
 struct BondConstantArrays
 {
-  std::vector<double> L0, knA, ksA, knI, ksJ, inv_knA, inv_ksA, inv_knI, inv_ksJ, invA, R_I, R_J,
-      inv_sigma_c, tau_c, tan_phi;
+  static constexpr int kFields = 15;
+  std::vector<double>  data;
+  int                  width = 1;
 
-  void resize(std::size_t n)
+  void resize(std::size_t n, int lanes)
   {
-    for (auto* a : fields())
-      a->resize(n);
+    width = lanes;
+    data.assign((n + width - 1) / width * kFields * width, 0.0);
   }
-  void set(std::size_t k, const BondConstants& c)
+  /// The first of `width` values of field f (0..kFields-1) in tile t.
+  const double* field(std::size_t t, int f) const { return &data[(t * kFields + f) * width]; }
+  void          set(std::size_t k, const BondConstants& c)
   {
-    const double v[] = {c.L0,
-                        c.knA,
-                        c.ksA,
-                        c.knI,
-                        c.ksJ,
-                        c.inv_knA,
-                        c.inv_ksA,
-                        c.inv_knI,
-                        c.inv_ksJ,
-                        c.invA,
-                        c.R_I,
-                        c.R_J,
-                        c.inv_sigma_c,
-                        c.tau_c,
-                        c.tan_phi};
-    int          f   = 0;
-    for (auto* a : fields())
-      (*a)[k] = v[f++];
+    const double v[kFields] = {c.L0,
+                               c.knA,
+                               c.ksA,
+                               c.knI,
+                               c.ksJ,
+                               c.inv_knA,
+                               c.inv_ksA,
+                               c.inv_knI,
+                               c.inv_ksJ,
+                               c.invA,
+                               c.R_I,
+                               c.R_J,
+                               c.inv_sigma_c,
+                               c.tau_c,
+                               c.tan_phi};
+    for (int f = 0; f < kFields; ++f)
+      data[((k / width) * kFields + f) * width + k % width] = v[f];
   }
   BondConstants at(std::size_t k) const
   {
-    return {L0[k],
-            knA[k],
-            ksA[k],
-            knI[k],
-            ksJ[k],
-            inv_knA[k],
-            inv_ksA[k],
-            inv_knI[k],
-            inv_ksJ[k],
-            invA[k],
-            R_I[k],
-            R_J[k],
-            inv_sigma_c[k],
-            tau_c[k],
-            tan_phi[k]};
-  }
-
-private:
-  std::array<std::vector<double>*, 15> fields()
-  {
-    return {&L0,
-            &knA,
-            &ksA,
-            &knI,
-            &ksJ,
-            &inv_knA,
-            &inv_ksA,
-            &inv_knI,
-            &inv_ksJ,
-            &invA,
-            &R_I,
-            &R_J,
-            &inv_sigma_c,
-            &tau_c,
-            &tan_phi};
+    double v[kFields];
+    for (int f = 0; f < kFields; ++f)
+      v[f] = field(k / width, f)[k % width];
+    return {v[0],
+            v[1],
+            v[2],
+            v[3],
+            v[4],
+            v[5],
+            v[6],
+            v[7],
+            v[8],
+            v[9],
+            v[10],
+            v[11],
+            v[12],
+            v[13],
+            v[14]};
   }
 };
 
@@ -369,4 +357,19 @@ public:
     return out;
   }
 };
+/// One bond's inputs to compute_fast_in_lanes(): both particles, the constants, the state.
+struct BondLaneCase
+{
+  Vec3          xi, xj, vi, vj, wi, wj;
+  double        ri = 0, rj = 0;
+  BondConstants c;
+  BondForces    s;
+};
+
+/// The time loop's bond law on SIMD lanes (dem/src/bond_lanes.hpp, bond_lane_width() bonds at
+/// a time, compiled with the engine's flags): PairKinematics::of with time step dt, then
+/// ParallelBondLaw::compute_fast, for every case; updates each case's s. It must give the bits
+/// of the scalar law (tests/dem/test_bonds.cpp).
+std::vector<PairForce> compute_fast_in_lanes(std::vector<BondLaneCase>& cases, double dt);
+int                    bond_lane_width();
 } // namespace ccnbd::dem
