@@ -16,6 +16,22 @@ namespace
 {
 constexpr double r = 0.37e-3, E = 2.5e9, ratio = 2.5, sigma_c = 20.5e6, tau_c = 20.5e6;
 
+// A 64-bit linear congruential generator: uniform numbers in [-0.5, 0.5), the same everywhere.
+struct Lcg
+{
+  std::uint64_t s;
+  double        next()
+  {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(s >> 11) * 0x1.0p-53 - 0.5;
+  }
+  Vec3 vec(double scale)
+  {
+    const double x = next(), y = next(), z = next();
+    return {scale * x, scale * y, scale * z};
+  }
+};
+
 struct Pair
 {
   Simulation     sim;
@@ -170,13 +186,9 @@ TEST(DemBond, BrokenBondBecomesFrictionalContact)
 // to rounding, over random kinematics and bond states, including the break index and mode.
 TEST(DemBond, FastPathEqualsReferenceLaw)
 {
-  std::uint64_t s    = 12345;
-  auto          rnd  = [&]
-  {
-    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
-    return static_cast<double>(s >> 11) * 0x1.0p-53 - 0.5;
-  };
-  auto          rvec = [&](double scale) { return Vec3{scale * rnd(), scale * rnd(), scale * rnd()}; };
+  Lcg  g{12345};
+  auto rnd  = [&] { return g.next(); };
+  auto rvec = [&](double scale) { return g.vec(scale); };
   for (int t = 0; t < 1000; ++t)
   {
     const double ri = r * (1 + 0.2 * rnd()), rj = r * (1 + 0.2 * rnd());
@@ -215,13 +227,9 @@ TEST(DemBond, FastPathEqualsReferenceLaw)
 // partial last tile.
 TEST(DemBond, LanesGiveTheScalarLawsBits)
 {
-  std::uint64_t s   = 987654321;
-  auto          rnd = [&]
-  {
-    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
-    return static_cast<double>(s >> 11) * 0x1.0p-53 - 0.5;
-  };
-  auto rvec = [&](double scale) { return Vec3{scale * rnd(), scale * rnd(), scale * rnd()}; };
+  Lcg                       g{987654321};
+  auto                      rnd  = [&] { return g.next(); };
+  auto                      rvec = [&](double scale) { return g.vec(scale); };
   std::vector<BondLaneCase> cases;
   const long                n = 8 * 125 + 3;
   for (long t = 0; t < n; ++t)
