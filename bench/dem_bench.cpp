@@ -11,24 +11,21 @@
 //                           [benchmark flags]
 //
 // --from: each iteration starts from the state of a checkpoint that `ccnbd dem run` wrote for
-// the same scene (OUT/checkpoints/step_*.bin; the scene is still packed, for the arrays): the
-// loop where bonds break and cracks open, not only the elastic start.
+// the same scene (OUT/checkpoints/step_*.bin; the scene is still packed, for the arrays; a
+// checkpoint of other scene parameters is refused): the loop where bonds break and cracks open,
+// not only the elastic start.
 //
 // Results do not depend on the thread count (tested in tests/dem); only the speed does.
-#include "ccnbd/dem/checkpoint_io.hpp"
+#include "ccnbd/dem/run.hpp"
 #include "ccnbd/dem/scene.hpp"
 #include "ccnbd/dem/simulation.hpp"
 
 #include <benchmark/benchmark.h>
 
-#include <cstdint>
 #include <cstdlib>
 #include <ctime>
-#include <fstream>
 #include <iostream>
-#include <iterator>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -36,8 +33,7 @@ namespace
 {
 std::string scene_path = CCNBD_SOURCE_DIR "/data/scenes/ccnbd-c8-level1.toml";
 long        n_steps    = 1000;
-std::string from_path;  ///< checkpoint to start each iteration from (empty: the scene's start)
-std::string from_state; ///< its bytes, read once
+std::string from_path; ///< checkpoint to start each iteration from (empty: the scene's start)
 
 double process_cpu_seconds()
 {
@@ -46,28 +42,28 @@ double process_cpu_seconds()
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+const ccnbd::dem::Scene& scene()
+{
+  static const ccnbd::dem::Scene s = ccnbd::dem::read_scene(scene_path);
+  return s;
+}
+
 const ccnbd::dem::Specimen3D& specimen()
 {
   static std::unique_ptr<ccnbd::dem::Specimen3D> s;
   if (!s)
   {
-    const auto scene = ccnbd::dem::read_scene(scene_path);
-    s = std::make_unique<ccnbd::dem::Specimen3D>(ccnbd::dem::build_specimen(scene, 2));
+    s = std::make_unique<ccnbd::dem::Specimen3D>(ccnbd::dem::build_specimen(scene(), 2));
     std::cerr << "dem_bench: " << scene_path << ": " << s->particles.size() << " particles, "
               << s->bonds.size() << " bonds, " << n_steps << " steps per iteration\n";
   }
   return *s;
 }
 
-// The state of the --from checkpoint, in the run checkpoint's layout (dem/src/run.cpp: header,
-// scene hash, simulation state; the hash is not checked here, the state's sizes are).
+// The state of the --from checkpoint (dem::load_run_checkpoint: the scene's hash is checked).
 void load_from(ccnbd::dem::Simulation& sim, int threads)
 {
-  std::istringstream is(from_state);
-  ccnbd::dem::io::get_header(is, "ccnbd-dem-run", 2);
-  std::uint64_t hash = 0;
-  ccnbd::dem::io::get_pod(is, hash);
-  sim.load(is);
+  ccnbd::dem::load_run_checkpoint(from_path, scene(), sim, "--from");
   sim.set_threads(threads);
 }
 
@@ -81,7 +77,7 @@ void BM_DemTimeLoop(benchmark::State& state)
   {
     state.PauseTiming();
     ccnbd::dem::Simulation sim(sp.particles, sp.bonds, sp.contact, options, sp.platens);
-    if (!from_state.empty())
+    if (!from_path.empty())
       load_from(sim, options.threads);
     state.ResumeTiming();
     const double c0 = process_cpu_seconds();
@@ -131,23 +127,11 @@ int main(int argc, char** argv)
   try
   {
     specimen();
-    if (!from_path.empty())
+    if (!from_path.empty()) // a bad checkpoint stops here, before any timing
     {
-      std::ifstream is(from_path, std::ios::binary);
-      if (!is)
-        throw std::runtime_error("--from: cannot open checkpoint '" + from_path + "'");
-      from_state.assign(std::istreambuf_iterator<char>(is), std::istreambuf_iterator<char>());
       const auto&            sp = specimen();
       ccnbd::dem::Simulation probe(sp.particles, sp.bonds, sp.contact, sp.options, sp.platens);
-      try
-      {
-        load_from(probe, 1);
-      }
-      catch (const std::exception& e)
-      {
-        throw std::runtime_error("--from: '" + from_path + "' is not a checkpoint of " +
-                                 scene_path + ": " + e.what());
-      }
+      load_from(probe, 1);
     }
   }
   catch (const std::exception& e)

@@ -1,12 +1,10 @@
 #include "ccnbd/dem/neighbors.hpp"
 
+#include "thread_id.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace ccnbd::dem
 {
@@ -120,11 +118,7 @@ NeighborList neighbors_cell_list(const std::vector<Vec3>&         pos,
   std::vector<std::vector<std::int32_t>> buf(nt);
 #pragma omp parallel num_threads(nt)
   {
-#ifdef _OPENMP
-    const int t = omp_get_thread_num();
-#else
-    const int t = 0;
-#endif
+    const int t = detail::thread_id();
     auto& b = buf[t];
 #pragma omp for schedule(static)
     for (long i = 0; i < n; ++i)

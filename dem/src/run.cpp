@@ -51,21 +51,23 @@ void write_checkpoint(const std::string&         path,
                     });
 }
 
+// `option` names the command-line option in the messages.
 void read_checkpoint(const std::string&   path,
                      std::uint64_t        hash,
                      Simulation&          sim,
-                     std::vector<Sample>& samples)
+                     std::vector<Sample>& samples,
+                     const std::string&   option = "--resume")
 {
   std::ifstream is(path, std::ios::binary);
   if (!is)
-    throw InputError("--resume: cannot open checkpoint '" + path + "'");
+    throw InputError(option + ": cannot open checkpoint '" + path + "'");
   try
   {
     io::get_header(is, "ccnbd-dem-run", 2);
     std::uint64_t h = 0;
     io::get_pod(is, h);
     if (h != hash)
-      throw InputError("--resume: checkpoint '" + path +
+      throw InputError(option + ": checkpoint '" + path +
                        "' was written for a different scene (parameters differ)");
     sim.load(is);
     io::get_vec(is, samples);
@@ -76,7 +78,7 @@ void read_checkpoint(const std::string&   path,
   }
   catch (const std::exception& e)
   {
-    throw InputError("--resume: '" + path + "': " + e.what());
+    throw InputError(option + ": '" + path + "': " + e.what());
   }
 }
 
@@ -251,6 +253,15 @@ std::string cracks_vtu(const std::vector<AeEvent>& ev)
     os << e.energy << '\n';
   os << "</DataArray>\n</PointData>\n</Piece></UnstructuredGrid>\n</VTKFile>\n";
   return os.str();
+}
+
+void load_run_checkpoint(const std::string& path,
+                         const Scene&       scene,
+                         Simulation&        sim,
+                         const std::string& option)
+{
+  std::vector<Sample> samples;
+  read_checkpoint(path, fnv1a(scene.params.to_string()), sim, samples, option);
 }
 
 RunResult run_scene(const std::string& scene_path, const RunOptions& opt)

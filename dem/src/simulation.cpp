@@ -2,32 +2,21 @@
 
 #include "bond_lanes.hpp"
 #include "simulation_format.hpp"
+#include "thread_id.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 namespace ccnbd::dem
 {
 using detail::fmt;
+using detail::thread_id;
 
 namespace
 {
 double sgn(double v)
 {
   return (v > 0) - (v < 0);
-}
-
-int thread_id()
-{
-#ifdef _OPENMP
-  return omp_get_thread_num();
-#else
-  return 0;
-#endif
 }
 
 // The blocks of deterministic_sum() (neighbors.cpp): terms [b * kBlock, (b + 1) * kBlock) added
@@ -206,6 +195,21 @@ void Simulation::compute_bonds()
     compute_bonds_in_lanes(breaks);
 }
 
+// The kinematics of the pair (i, j) over this step (bond and contact loops alike).
+[[gnu::always_inline]] inline PairKinematics Simulation::pair_kinematics(std::int32_t i,
+                                                                         std::int32_t j) const
+{
+  return PairKinematics::of(p_.pos[i],
+                            p_.pos[j],
+                            p_.radius[i],
+                            p_.radius[j],
+                            p_.vel[i],
+                            p_.vel[j],
+                            p_.omega[i],
+                            p_.omega[j],
+                            opt_.dt);
+}
+
 // Bond k's results into the bond and output arrays; a bond that reaches its strength (a NaN
 // index too: the energy check then stops the run) is listed in `breaks`.
 [[gnu::always_inline]] inline void
@@ -223,23 +227,14 @@ Simulation::store_bond(long k, const BondForces& s, const PairForce& f, std::vec
 
 void Simulation::compute_bonds_one_by_one(std::vector<Break>& breaks)
 {
-  const long   nb = static_cast<long>(b_.size());
-  const double dt = opt_.dt;
+  const long nb = static_cast<long>(b_.size());
 #pragma omp for schedule(static)
   for (long k = 0; k < nb; ++k)
   {
     if (!b_.intact[k])
       continue;
     const std::int32_t i = b_.i[k], j = b_.j[k];
-    const auto         kin = PairKinematics::of(p_.pos[i],
-                                        p_.pos[j],
-                                        p_.radius[i],
-                                        p_.radius[j],
-                                        p_.vel[i],
-                                        p_.vel[j],
-                                        p_.omega[i],
-                                        p_.omega[j],
-                                        dt);
+    const auto         kin = pair_kinematics(i, j);
     BondForces         s{b_.fn[k], b_.fs[k], b_.mt[k], b_.mb[k]};
     const PairForce    f = ParallelBondLaw::compute_fast(kin, bc_.at(k), s);
     store_bond(k, s, f, breaks);
@@ -353,8 +348,7 @@ void Simulation::handle_breaks()
 // a pair that stays apart writes nothing.
 void Simulation::compute_contacts()
 {
-  const long   m  = static_cast<long>(cact_.size());
-  const double dt = opt_.dt;
+  const long m = static_cast<long>(cact_.size());
 #pragma omp for schedule(static) nowait
   for (long a = 0; a < m; ++a)
   {
@@ -372,15 +366,7 @@ void Simulation::compute_contacts()
       }
       continue;
     }
-    const auto      kin = PairKinematics::of(p_.pos[i],
-                                        p_.pos[j],
-                                        p_.radius[i],
-                                        p_.radius[j],
-                                        p_.vel[i],
-                                        p_.vel[j],
-                                        p_.omega[i],
-                                        p_.omega[j],
-                                        dt);
+    const auto      kin = pair_kinematics(i, j);
     const PairForce f   = contact_.compute(kin, p_.radius[i], p_.radius[j], c_.fs[k]);
     c_.touching[k]      = 1;
     cout_[k]            = {f.f_j, {f.m_i, f.m_j}};

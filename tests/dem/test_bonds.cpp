@@ -231,7 +231,7 @@ TEST(DemBond, LanesGiveTheScalarLawsBits)
   auto                      rnd  = [&] { return g.next(); };
   auto                      rvec = [&](double scale) { return g.vec(scale); };
   std::vector<BondLaneCase> cases;
-  const long                n = 8 * 125 + 3;
+  const long                n = bond_lane_width() * 125 + 3; // a partial last tile
   for (long t = 0; t < n; ++t)
   {
     BondLaneCase b;

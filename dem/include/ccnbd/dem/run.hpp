@@ -41,6 +41,14 @@ struct RunResult
 
 RunResult run_scene(const std::string& scene_path, const RunOptions& options);
 
+/// Loads the state of a run checkpoint (OUT/checkpoints/step_*.bin of `ccnbd dem run`) into sim,
+/// built from the same scene. Throws InputError, its message led by `option`, when the file
+/// cannot be read or was written for other scene parameters.
+void load_run_checkpoint(const std::string& path,
+                         const Scene&       scene,
+                         Simulation&        sim,
+                         const std::string& option = "--resume");
+
 /// VTU of the particles (radius, velocity, displacement, damage, id) [ParaView].
 std::string particles_vtu(const Simulation& sim);
 /// VTU of the broken bonds so far (points at the bond midpoints, mode, step, energy).

@@ -140,6 +140,7 @@ private:
   void build_contact_adjacency();
   void build_bond_adjacency();
   void activate_contact(std::int32_t k);
+  PairKinematics pair_kinematics(std::int32_t i, std::int32_t j) const;
   // The phases of a step. Those marked (for) hold an orphaned `omp for` and run inside the one
   // parallel region of step(); the others run on one thread.
   void compute_bonds();          // (for) bond law, breaking bonds listed per thread
