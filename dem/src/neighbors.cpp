@@ -78,21 +78,13 @@ Grid make_grid(const std::vector<Vec3>& pos, double h, const std::vector<std::ui
   return g;
 }
 
-template <class Visit> void visit_candidates(const Grid& g, const Vec3& p, Visit&& visit)
-{
-  long cx, cy, cz;
-  g.cell_of(p, cx, cy, cz);
-  for (long z = std::max(0L, cz - 1); z <= std::min(g.nz - 1, cz + 1); ++z)
-    for (long y = std::max(0L, cy - 1); y <= std::min(g.ny - 1, cy + 1); ++y)
-      for (long x = std::max(0L, cx - 1); x <= std::min(g.nx - 1, cx + 1); ++x)
-      {
-        const long c = (z * g.ny + y) * g.nx + x;
-        for (std::int64_t k = g.cell_start[c]; k < g.cell_start[c + 1]; ++k)
-          visit(g.cell_items[k]);
-      }
-}
 } // namespace
 
+// The list of a particle is the same whatever order the candidates are visited in (each row is
+// sorted), so the search runs in cell order on copies of the positions and radii in cell order:
+// the candidates of a particle are 9 runs of contiguous memory (the three cells of a row in x
+// follow each other), shared by the particles of the same cell. The packing's particles lie in
+// random order, and reading them in index order made the search half of the packing's time.
 NeighborList neighbors_cell_list(const std::vector<Vec3>&         pos,
                                  const std::vector<double>&       radius,
                                  double                           skin,
@@ -104,49 +96,62 @@ NeighborList neighbors_cell_list(const std::vector<Vec3>&         pos,
   out.start.assign(n + 1, 0);
   if (n == 0)
     return out;
-  const double rmax   = *std::max_element(radius.begin(), radius.end());
-  const Grid   g      = make_grid(pos, 2 * rmax + skin, skip);
-  auto         within = [&](long i, long j)
+  const double        rmax = *std::max_element(radius.begin(), radius.end());
+  const Grid          g    = make_grid(pos, 2 * rmax + skin, skip);
+  const long          m    = static_cast<long>(g.cell_items.size());
+  std::vector<Vec3>   cp(m);
+  std::vector<double> cr(m);
+  for (long q = 0; q < m; ++q)
   {
-    const double c = radius[i] + radius[j] + skin;
-    return norm2(pos[i] - pos[j]) < c * c;
-  };
-  // One pass: each thread lists the rows of its static range of particles (sorted) in a buffer
-  // of its own, then the rows are copied into place after the prefix sum of their lengths. The
-  // list is the same as a count pass and a fill pass would give (each distance is computed once).
+    cp[q] = pos[g.cell_items[q]];
+    cr[q] = radius[g.cell_items[q]];
+  }
+  // Each thread lists the rows of its static range of cell-ordered particles in a buffer of its
+  // own (row i at at[i] of buffer owner[i]); the rows are copied into place after the prefix sum
+  // of their lengths.
   const int                              nt = std::max(1, threads);
   std::vector<std::vector<std::int32_t>> buf(nt);
+  std::vector<std::int64_t>              at(n, 0);
+  std::vector<std::int32_t>              owner(n, 0);
 #pragma omp parallel num_threads(nt)
   {
     const int t = detail::thread_id();
-    auto& b = buf[t];
+    auto&     b = buf[t];
 #pragma omp for schedule(static)
-    for (long i = 0; i < n; ++i)
+    for (long k = 0; k < m; ++k)
     {
-      const std::size_t b0 = b.size();
-      if (!(skip && (*skip)[i]))
-        visit_candidates(g,
-                         pos[i],
-                         [&](std::int32_t j)
-                         {
-                           if (j != i && within(i, j))
-                             b.push_back(j);
-                         });
+      const std::int32_t i  = g.cell_items[k];
+      const Vec3         pi = cp[k];
+      const double       ri = cr[k];
+      const std::size_t  b0 = b.size();
+      long               cx, cy, cz;
+      g.cell_of(pi, cx, cy, cz);
+      const long x0 = std::max(0L, cx - 1), x1 = std::min(g.nx - 1, cx + 1);
+      for (long z = std::max(0L, cz - 1); z <= std::min(g.nz - 1, cz + 1); ++z)
+        for (long y = std::max(0L, cy - 1); y <= std::min(g.ny - 1, cy + 1); ++y)
+        {
+          const long row = (z * g.ny + y) * g.nx;
+          for (std::int64_t q = g.cell_start[row + x0]; q < g.cell_start[row + x1 + 1]; ++q)
+          {
+            const double c = ri + cr[q] + skin; // as within(i, j): radius[i] + radius[j] + skin
+            if (q != k && norm2(pi - cp[q]) < c * c)
+              b.push_back(g.cell_items[q]);
+          }
+        }
       std::sort(b.begin() + static_cast<std::ptrdiff_t>(b0), b.end());
       out.start[i + 1] = static_cast<std::int64_t>(b.size() - b0);
+      at[i]            = static_cast<std::int64_t>(b0);
+      owner[i]         = t;
     }
   }
   for (long i = 0; i < n; ++i)
     out.start[i + 1] += out.start[i];
   out.j.resize(out.start[n]);
-  // Thread t's rows are one ascending range of particles, so its buffer is one range of out.j;
-  // the ranges follow in thread order.
-  std::int64_t at = 0;
-  for (int t = 0; t < nt; ++t)
-  {
-    std::copy(buf[t].begin(), buf[t].end(), out.j.begin() + at);
-    at += static_cast<std::int64_t>(buf[t].size());
-  }
+#pragma omp parallel for schedule(static) num_threads(nt)
+  for (long i = 0; i < n; ++i)
+    std::copy_n(buf[owner[i]].begin() + at[i],
+                out.start[i + 1] - out.start[i],
+                out.j.begin() + out.start[i]);
   return out;
 }
 

@@ -141,6 +141,19 @@ TEST(DemSimulation, CellListEqualsBruteForce)
     EXPECT_EQ(c.start, b.start);
     EXPECT_EQ(c.j, b.j);
     EXPECT_GT(c.j.size(), a.p.size());
+    // Particles left out (removed fragments), on one and on three threads (the packing's order
+    // is random, so the cell-ordered search writes the rows out of order).
+    std::vector<std::uint8_t> skip(a.p.size(), 0);
+    for (std::size_t i = 0; i < skip.size(); i += 7)
+      skip[i] = 1;
+    const NeighborList bs = neighbors_brute_force(a.p.pos, a.p.radius, 0.05e-3, &skip);
+    EXPECT_LT(bs.j.size(), b.j.size());
+    for (const int threads : {1, 3})
+    {
+      const NeighborList cs = neighbors_cell_list(a.p.pos, a.p.radius, 0.05e-3, threads, &skip);
+      EXPECT_EQ(cs.start, bs.start);
+      EXPECT_EQ(cs.j, bs.j);
+    }
   }
   // And the same trajectory.
   const Assembly a2 = small_assembly(3e5);
