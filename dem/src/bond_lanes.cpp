@@ -18,7 +18,7 @@ std::vector<PairForce> compute_fast_in_lanes(std::vector<BondLaneCase>& cases, d
   BondConstantArrays c;
   c.resize(cases.size(), lanes::W);
   for (long k = 0; k < n; ++k)
-    c.set(k, cases[k].c);
+    c.set(k, cases[k].p);
   std::vector<PairForce> out(cases.size());
   for (long k0 = 0; k0 < n; k0 += lanes::W)
   {

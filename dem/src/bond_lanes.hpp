@@ -167,26 +167,33 @@ inline Vec3 get(const V3& v, int l)
   return {v.x[l], v.y[l], v.z[l]};
 }
 
-/// All lanes of `in` take the constants of tile t (one vector load per field).
+/// All lanes of `in` take the constants of tile t: one vector load per stored property, then
+/// the derived constants as BondConstants::of() computes them, operand for operand.
 inline void load_constants(BondInput& in, const BondConstantArrays& c, long t)
 {
-  vd* const dst[BondConstantArrays::kFields] = {&in.L0,
-                                                &in.knA,
-                                                &in.ksA,
-                                                &in.knI,
-                                                &in.ksJ,
-                                                &in.inv_knA,
-                                                &in.inv_ksA,
-                                                &in.inv_knI,
-                                                &in.inv_ksJ,
-                                                &in.invA,
-                                                &in.R_I,
-                                                &in.R_J,
-                                                &in.inv_sigma_c,
-                                                &in.tau_c,
-                                                &in.tan_phi};
-  for (int f = 0; f < BondConstantArrays::kFields; ++f)
-    std::memcpy(dst[f], c.field(t, f), sizeof(vd));
+  vd R, kn, ks, sigma_c;
+  std::memcpy(&R, c.field(t, 0), sizeof(vd));
+  std::memcpy(&in.L0, c.field(t, 1), sizeof(vd));
+  std::memcpy(&kn, c.field(t, 2), sizeof(vd));
+  std::memcpy(&ks, c.field(t, 3), sizeof(vd));
+  std::memcpy(&sigma_c, c.field(t, 4), sizeof(vd));
+  std::memcpy(&in.tau_c, c.field(t, 5), sizeof(vd));
+  std::memcpy(&in.tan_phi, c.field(t, 6), sizeof(vd));
+  const vd A     = M_PI * R * R;                // BondProperties::area()
+  const vd I     = 0.25 * M_PI * R * R * R * R; // inertia()
+  const vd J     = 0.5 * M_PI * R * R * R * R;  // polar()
+  in.knA         = kn * A;
+  in.ksA         = ks * A;
+  in.knI         = kn * I;
+  in.ksJ         = ks * J;
+  in.inv_knA     = 1.0 / in.knA;
+  in.inv_ksA     = 1.0 / in.ksA;
+  in.inv_knI     = 1.0 / in.knI;
+  in.inv_ksJ     = 1.0 / in.ksJ;
+  in.invA        = 1.0 / A;
+  in.R_I         = R / I;
+  in.R_J         = R / J;
+  in.inv_sigma_c = 1.0 / sigma_c;
 }
 
 /// Lane l of `in` takes a pair's particles (i, j) and the bond's force state.

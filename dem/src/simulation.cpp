@@ -124,8 +124,9 @@ void Simulation::rebuild_contacts()
   }
   c_ = std::move(next);
   build_contact_adjacency();
-  pos_at_build_ = p_.pos;
-  moved2_       = 0;
+  pos_at_build_      = p_.pos;
+  moved2_            = 0;
+  platen_list_stale_ = true;
 }
 
 // Only pairs without an intact bond can touch as contacts (Sect. 3): the contact loop and the
@@ -247,11 +248,11 @@ void Simulation::compute_bonds_in_lanes(std::vector<Break>& breaks)
   const long   nb = static_cast<long>(b_.size());
   const long   nt = (nb + W - 1) / W;
   const double dt = opt_.dt;
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
   for (long t = 0; t < nt; ++t)
   {
-    // Lane l holds bond k0 + l; past the last bond the lanes repeat its particles (with zero
-    // constants) and store nothing.
+    // Lane l holds bond k0 + l; past the last bond the lanes repeat its particles (with unit
+    // properties) and store nothing.
     const long       k0 = t * W;
     lanes::BondInput in;
     for (int l = 0; l < W; ++l)
@@ -273,9 +274,53 @@ void Simulation::compute_bonds_in_lanes(std::vector<Break>& breaks)
     lanes::load_constants(in, bc_, t);
     const lanes::BondOutput o = lanes::bond_law(in, dt);
     for (int l = 0; l < W && k0 + l < nb; ++l)
-      if (b_.intact[k0 + l])
-        store_bond(k0 + l, lanes::state(o, l), lanes::force(o, l), breaks);
+    {
+      const long k = k0 + l;
+      if (!b_.intact[k])
+      {
+        stream_output(k, PairForce{}); // (the zeros it holds)
+        continue;
+      }
+      const BondForces s = lanes::state(o, l);
+      const PairForce  f = lanes::force(o, l);
+      b_.fn[k]           = s.fn;
+      b_.fs[k]           = s.fs;
+      b_.mt[k]           = s.mt;
+      b_.mb[k]           = s.mb;
+      stream_output(k, f);
+      if (!(f.breaking < 1.0))
+        breaks.push_back({static_cast<std::int32_t>(k), f.mode});
+    }
   }
+#if defined(__SSE2__)
+  _mm_sfence(); // the streamed lines are written before the barrier lets the gather read them
+#endif
+#pragma omp barrier
+}
+
+// Bond k's output slot and energy, stored past the caches where the target has streaming
+// stores: a tile of bonds writes whole lines of bout_ and be_ (both line-aligned), which are not
+// read back before the gather, so the cache need not fetch them first (80 bytes a bond less
+// from memory). The values are those store_bond() writes.
+[[gnu::always_inline]] inline void Simulation::stream_output(long k, const PairForce& f)
+{
+#if defined(__SSE2__) && defined(__x86_64__)
+  const double v[9] = {
+      f.f_j.x, f.f_j.y, f.f_j.z, f.m_i.x, f.m_i.y, f.m_i.z, f.m_j.x, f.m_j.y, f.m_j.z};
+  auto* dst = reinterpret_cast<long long*>(&bout_[k]);
+  for (int q = 0; q < 9; ++q)
+  {
+    long long w;
+    std::memcpy(&w, &v[q], sizeof w);
+    _mm_stream_si64(dst + q, w);
+  }
+  long long e;
+  std::memcpy(&e, &f.energy, sizeof e);
+  _mm_stream_si64(reinterpret_cast<long long*>(&be_[k]), e);
+#else
+  bout_[k] = {f.f_j, {f.m_i, f.m_j}};
+  be_[k]   = f.energy;
+#endif
 }
 
 // Breaks are handled serially in bond order, so the event catalogue is the same for any
@@ -375,21 +420,49 @@ void Simulation::compute_contacts()
   }
 }
 
+// The particles that can touch a platen before this list is made again: those whose gap to a
+// platen is below 2 skins now. It is made again after every rebuild of the contact list and
+// whenever a platen has moved more than half a skin since (step()); in between no particle moves
+// more than a skin from here (half a skin from the contact list's positions, which are at most
+// half a skin from these), so a particle off the list stays off both platens. The slots of the
+// others hold zeros: a particle that leaves the list was computed in the step before, apart.
+void Simulation::list_platen_candidates()
+{
+  const std::size_t         n      = p_.size();
+  const double              margin = 2 * opt_.skin;
+  std::vector<std::int32_t> next;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double r = p_.radius[i];
+    if (!removed_[i] && (p_.pos[i].x - r - platens_.x_left < margin ||
+                         platens_.x_right - (p_.pos[i].x + r) < margin))
+      next.push_back(static_cast<std::int32_t>(i));
+  }
+  platen_list_.swap(next);
+  platen_list_xl_    = platens_.x_left;
+  platen_list_xr_    = platens_.x_right;
+  platen_list_stale_ = false;
+}
+
 // Platens: planes x = x_left (normal +x) and x = x_right (normal -x); docs/dem-model.md Eq. 18.
+// The fast path computes the listed candidates (list_platen_candidates()), the reference path
+// every particle.
 void Simulation::compute_platens()
 {
-  const long n = static_cast<long>(p_.size());
   if (!platens_.enabled)
   {
 #pragma omp barrier
     return; // (the barrier ends the contact loop, which has none)
   }
-  const double dt = opt_.dt;
-  const double vl = (platens_.x_left - x_left_prev_) / dt;
-  const double vr = (platens_.x_right - x_right_prev_) / dt;
+  const bool   all = opt_.reference_paths;
+  const long   n   = all ? static_cast<long>(p_.size()) : static_cast<long>(platen_list_.size());
+  const double dt  = opt_.dt;
+  const double vl  = (platens_.x_left - x_left_prev_) / dt;
+  const double vr  = (platens_.x_right - x_right_prev_) / dt;
 #pragma omp for schedule(static)
-  for (long i = 0; i < n; ++i)
+  for (long a = 0; a < n; ++a)
   {
+    const long   i = all ? a : platen_list_[a];
     Vec3         F, M;
     double       e = 0, slip = 0, fl = 0, fr = 0;
     const double r = p_.radius[i];
@@ -662,6 +735,9 @@ void Simulation::step()
   // largest move is found in gather_and_integrate()).
   if (moved2_ > 0.25 * opt_.skin * opt_.skin)
     rebuild_contacts();
+  if (platen_list_stale_ || std::fabs(platens_.x_left - platen_list_xl_) > 0.5 * opt_.skin ||
+      std::fabs(platens_.x_right - platen_list_xr_) > 0.5 * opt_.skin)
+    list_platen_candidates();
   const int threads = std::max(1, opt_.threads);
   if (ts_.size() != static_cast<std::size_t>(threads))
     ts_.assign(threads, {});

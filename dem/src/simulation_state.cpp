@@ -92,13 +92,13 @@ void Simulation::build_bond_adjacency()
   bc_.resize(nbond, lanes::W);
   for (std::size_t k = 0; k < nbond; ++k)
     bc_.set(k,
-            BondConstants::of({b_.radius[k],
-                               b_.length0[k],
-                               b_.kn[k],
-                               b_.ks[k],
-                               b_.sigma_c[k],
-                               b_.tau_c[k],
-                               b_.tan_phi[k]}));
+            {b_.radius[k],
+             b_.length0[k],
+             b_.kn[k],
+             b_.ks[k],
+             b_.sigma_c[k],
+             b_.tau_c[k],
+             b_.tan_phi[k]});
   be_.assign(nbond, 0);
 }
 
@@ -245,5 +245,6 @@ void Simulation::load(std::istream& is)
   moved2_ = 0;
   for (std::size_t i = 0; i < n; ++i) // removed particles add 0 (handle_escapes())
     moved2_ = std::max(moved2_, norm2(p_.pos[i] - pos_at_build_[i]));
+  platen_list_stale_ = true;
 }
 } // namespace ccnbd::dem

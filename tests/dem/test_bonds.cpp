@@ -252,7 +252,7 @@ TEST(DemBond, LanesGiveTheScalarLawsBits)
                                              sigma_c * (1 + 0.3 * rnd()),
                                              tau_c);
     q.tan_phi        = t % 2 ? 0.0 : 1.0 + rnd();
-    b.c              = BondConstants::of(q);
+    b.p              = q;
     b.s              = {q.kn * q.area() * 1e-6 * rnd(), rvec(0.05), 1e-6 * rnd(), rvec(1e-5)};
     switch (t % 7)
     {
@@ -298,7 +298,7 @@ TEST(DemBond, LanesGiveTheScalarLawsBits)
     const BondLaneCase& b = cases[t];
     const auto      kin   = PairKinematics::of(b.xi, b.xj, b.ri, b.rj, b.vi, b.vj, b.wi, b.wj, dt);
     BondForces      st    = b.s;
-    const PairForce f     = ParallelBondLaw::compute_fast(kin, b.c, st);
+    const PairForce     f     = ParallelBondLaw::compute_fast(kin, BondConstants::of(b.p), st);
     const auto&     g     = got[t];
     const auto&     gs    = lanes[t].s;
     for (int c = 0; c < 3; ++c)

@@ -207,66 +207,41 @@ struct BondConstants
   }
 };
 
-/// The constants of many bonds in tiles of `width` bonds (dem/src/bond_lanes.hpp): tile t holds
+/// The properties of many bonds in tiles of `width` bonds (dem/src/bond_lanes.hpp): tile t holds
 /// each field of its bonds side by side, field after field (kFields x width doubles in a row), so
 /// that the time loop loads one field of a tile as one vector from one stream of memory (16
-/// separate arrays at the same page offset overran the first-level cache's ways). Fields in the
-/// order of BondConstants; the lanes past the last bond hold zeros. at(k) and set(k) convert
-/// one bond's constants.
+/// separate arrays at the same page offset overran the first-level cache's ways). The fields are
+/// BondProperties', in its order: the lanes derive BondConstants from them as BondConstants::of()
+/// does (8 divisions a tile cost less than 64 more bytes a bond read from memory each step). The
+/// lanes past the last bond hold ones (finite constants; they store nothing). at(k) gives one
+/// bond's constants, set(k) sets its properties.
 struct BondConstantArrays
 {
-  static constexpr int kFields = 15;
+  static constexpr int kFields = 7;
   std::vector<double>  data;
   int                  width = 1;
 
   void resize(std::size_t n, int lanes)
   {
     width = lanes;
-    data.assign((n + width - 1) / width * kFields * width, 0.0);
+    data.assign((n + width - 1) / width * kFields * width, 1.0);
   }
   /// The first of `width` values of field f (0..kFields-1) in tile t.
   const double* field(std::size_t t, int f) const { return &data[(t * kFields + f) * width]; }
-  void          set(std::size_t k, const BondConstants& c)
+  void          set(std::size_t k, const BondProperties& p)
   {
-    const double v[kFields] = {c.L0,
-                               c.knA,
-                               c.ksA,
-                               c.knI,
-                               c.ksJ,
-                               c.inv_knA,
-                               c.inv_ksA,
-                               c.inv_knI,
-                               c.inv_ksJ,
-                               c.invA,
-                               c.R_I,
-                               c.R_J,
-                               c.inv_sigma_c,
-                               c.tau_c,
-                               c.tan_phi};
+    const double v[kFields] = {p.radius, p.length0, p.kn, p.ks, p.sigma_c, p.tau_c, p.tan_phi};
     for (int f = 0; f < kFields; ++f)
       data[((k / width) * kFields + f) * width + k % width] = v[f];
   }
-  BondConstants at(std::size_t k) const
+  BondProperties properties(std::size_t k) const
   {
     double v[kFields];
     for (int f = 0; f < kFields; ++f)
       v[f] = field(k / width, f)[k % width];
-    return {v[0],
-            v[1],
-            v[2],
-            v[3],
-            v[4],
-            v[5],
-            v[6],
-            v[7],
-            v[8],
-            v[9],
-            v[10],
-            v[11],
-            v[12],
-            v[13],
-            v[14]};
+    return {v[0], v[1], v[2], v[3], v[4], v[5], v[6]};
   }
+  BondConstants at(std::size_t k) const { return BondConstants::of(properties(k)); }
 };
 
 /// Parallel bond of Potyondy & Cundall (2004), docs/dem-model.md Sect. 4, Eqs. 11-17.
@@ -360,10 +335,10 @@ public:
 /// One bond's inputs to compute_fast_in_lanes(): both particles, the constants, the state.
 struct BondLaneCase
 {
-  Vec3          xi, xj, vi, vj, wi, wj;
-  double        ri = 0, rj = 0;
-  BondConstants c;
-  BondForces    s;
+  Vec3           xi, xj, vi, vj, wi, wj;
+  double         ri = 0, rj = 0;
+  BondProperties p;
+  BondForces     s;
 };
 
 /// The time loop's bond law on SIMD lanes (dem/src/bond_lanes.hpp, bond_lane_width() bonds at

@@ -7,7 +7,9 @@
 #include "ccnbd/dem/neighbors.hpp"
 #include "ccnbd/dem/state.hpp"
 
+#include <cstddef>
 #include <iosfwd>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,10 +31,11 @@ struct SimulationOptions
   int    threads       = 1;
   bool   cell_list     = true; ///< false: brute-force neighbour search (tests)
   /// true: the simple paths of the time loop (tests): the bond law runs bond by bond (scalar),
-  /// the contact lists are rebuilt whenever a bond breaks, and the force gather reads the
-  /// output slot of every candidate contact, touching or not. false: the bond law runs on
-  /// several bonds at once (SIMD lanes), a broken pair joins the lists in place, and the
-  /// gather reads only the touching contacts (the others hold zeros). The same bits either way.
+  /// the contact lists are rebuilt whenever a bond breaks, the force gather reads the output
+  /// slot of every candidate contact, touching or not, and every particle is tested against the
+  /// platens. false: the bond law runs on several bonds at once (SIMD lanes), a broken pair
+  /// joins the lists in place, the gather reads only the touching contacts (the others hold
+  /// zeros), and only the particles near a platen are tested. The same bits either way.
   bool   reference_paths = false;
   double safety_factor = 0;    ///< only reported in messages
 };
@@ -87,6 +90,25 @@ struct AeEvent
   std::int64_t id_i = 0, id_j = 0;
 };
 
+namespace detail
+{
+/// Allocator of arrays that start on a 64-byte cache line (the bond loop's streaming stores
+/// write whole lines, Simulation::compute_bonds_in_lanes()).
+template <class T> struct LineAligned
+{
+  using value_type = T;
+  LineAligned()    = default;
+  template <class U> LineAligned(const LineAligned<U>&) {}
+  T* allocate(std::size_t n)
+  {
+    return static_cast<T*>(::operator new (n * sizeof(T), std::align_val_t{64}));
+  }
+  void deallocate(T* p, std::size_t) { ::operator delete (p, std::align_val_t{64}); }
+  template <class U> bool operator==(const LineAligned<U>&) const { return true; }
+  template <class U> bool operator!=(const LineAligned<U>&) const { return false; }
+};
+} // namespace detail
+
 class Simulation
 {
 public:
@@ -105,12 +127,17 @@ public:
   void step();
   void run(long n_steps);
 
-  long                        steps() const { return step_; }
-  double                      time() const { return time_; }
-  double                      dt() const { return opt_.dt; }
-  const EnergyBooks&          books() const { return books_; }
-  const ParticleStore&        particles() const { return p_; }
-  ParticleStore&              particles() { return p_; }
+  long                 steps() const { return step_; }
+  double               time() const { return time_; }
+  double               dt() const { return opt_.dt; }
+  const EnergyBooks&   books() const { return books_; }
+  const ParticleStore& particles() const { return p_; }
+  /// Mutable access (tests, set-up): the next step() lists the platens' candidates anew.
+  ParticleStore& particles()
+  {
+    platen_list_stale_ = true;
+    return p_;
+  }
   const BondStore&            bonds() const { return b_; }
   const ContactStore&         contacts() const { return c_; }
   const Platens&              platens() const { return platens_; }
@@ -146,7 +173,8 @@ private:
   void compute_bonds();          // (for) bond law, breaking bonds listed per thread
   void handle_breaks();          // breaks in bond order, AE events
   void compute_contacts();       // (for, nowait)
-  void compute_platens();        // (for)
+  void compute_platens();        // (for) the platens' candidates (all: reference paths)
+  void list_platen_candidates(); // the particles near a platen
   void gather_and_integrate();   // (for) force sum in fixed order, then central difference
   void partial_sums();           // (for) block sums of the energy terms
   void handle_escapes();         // escape check, loose-fragment removal
@@ -174,16 +202,21 @@ private:
     Vec3 f;    ///< force on j
     Vec3 m[2]; ///< moments on i and on j (indexed by the side bit of an adjacency entry)
   };
-  std::vector<PairOut>       bout_, cout_;
-  std::vector<double>        be_, ce_, cslip_;
+  std::vector<PairOut, detail::LineAligned<PairOut>> bout_;
+  std::vector<double, detail::LineAligned<double>>   be_;
+  std::vector<PairOut>                               cout_;
+  std::vector<double>                                ce_, cslip_;
   BondConstantArrays         bc_;   ///< per bond, from b_ (derived, not checkpointed)
   std::vector<std::int32_t>  cact_; ///< contacts whose pair has no intact bond, ascending
   std::vector<std::int32_t>  bond_pair_;  ///< per bond: its pair in c_ while intact, -1 if none
   double                     moved2_ = 0; ///< largest squared move since the list was built
   double                     e_bond_ = 0; ///< energy scale of the run-time check [J]
   // Per-particle results.
-  std::vector<Vec3>   pf_, pm_, wall_fs_left_, wall_fs_right_;
-  std::vector<double> pe_, pslip_, pfl_, pfr_, ek_, ed_, ew_;
+  std::vector<Vec3>         pf_, pm_, wall_fs_left_, wall_fs_right_;
+  std::vector<double>       pe_, pslip_, pfl_, pfr_, ek_, ed_, ew_;
+  std::vector<std::int32_t> platen_list_; ///< particles that can touch a platen (derived)
+  double                    platen_list_xl_ = 0, platen_list_xr_ = 0; ///< platens then [m]
+  bool                      platen_list_stale_ = true;
   // CSR adjacency: interactions of each particle, in fixed order; entry = 2 * index + side.
   std::vector<std::int64_t> badj_start_, cadj_start_;
   std::vector<std::int32_t> badj_, cadj_;
@@ -207,6 +240,7 @@ private:
   void compute_bonds_one_by_one(std::vector<Break>& breaks); // the two paths of compute_bonds()
   void compute_bonds_in_lanes(std::vector<Break>& breaks);
   void store_bond(long k, const BondForces& s, const PairForce& f, std::vector<Break>& breaks);
+  void stream_output(long k, const PairForce& f);
   std::vector<double>        partial_; ///< block sums of the energy terms (partial_sums())
   long                       nblk_b_ = 0, nblk_c_ = 0, nblk_p_ = 0;
   bool                       removed_this_step_ = false;
