@@ -140,6 +140,13 @@ ParameterSet scene_parameters()
                  Range::closed(0.0, 1.0),
                  "m",
                  "width of the loading flats cut on the disc at x = +-R (0: none)");
+  p.declare_real("platen.jaw_radius_ratio",
+                 0.0,
+                 Range::closed(0.0, 100.0),
+                 "-",
+                 "curved jaws (loading arcs) of radius jaw_radius_ratio * R about the disc's axis "
+                 "instead of flat platens, spreading the load over an arc (ISRM Brazilian jaws: "
+                 "1.5); 0: flat platens (paper, ISRM CCNBD); otherwise > 1, discs only, no flats");
   p.declare_real("platen.unbreakable_depth",
                  0.0,
                  Range::closed(0.0, 1.0),
@@ -240,6 +247,25 @@ ParticleStore spatial_order(const ParticleStore& p, double cell)
   }
   return q;
 }
+// Radius of the curved jaws [m] (0: flat platens), checked against the scene.
+double jaw_radius(const ParameterSet& p, const Scene& scene)
+{
+  const double ratio = p.real("platen.jaw_radius_ratio");
+  if (ratio == 0)
+    return 0;
+  const std::string key = "platen.jaw_radius_ratio";
+  if (ratio <= 1)
+    throw InputError(scene.path + ": key '" + key + "': value " + num(ratio) +
+                     " must exceed 1 (the jaws hold the disc: valid 0 or (1, 100])");
+  if (scene.shape == "ucs")
+    throw InputError(scene.path + ": key '" + key + "': value " + num(ratio) +
+                     " needs a disc (scene.shape = ucs loads flat ends; valid 0 here)");
+  if (p.real("platen.flat_width") > 0)
+    throw InputError(scene.path + ": key '" + key + "': value " + num(ratio) +
+                     " with platen.flat_width = " + num(p.real("platen.flat_width")) +
+                     ": jaws load the round disc (valid 0 with flats)");
+  return ratio * scene.R;
+}
 } // namespace
 
 Scene read_scene(const std::string& path)
@@ -336,6 +362,7 @@ Scene read_scene(const std::string& path)
   if (s.shape == "ccnbd" && p.real("scene.kerf_width") < 2 * s.material.radius_max)
     log::warning(path + ": scene.kerf_width = " + num(p.real("scene.kerf_width")) +
                  " m is below 2 radius_max: particles on both faces of the notch can touch");
+  jaw_radius(p, s); // its checks, before the packing
   return s;
 }
 
@@ -431,14 +458,19 @@ Specimen3D build_specimen(const Scene& scene, int threads)
       }
     }
   }
-  double vol = 0, xl = 1e300, xr = -1e300, rmin = 1e300;
+  // The platens start touching the outermost particle: a plane at its extent, or a jaw of radius
+  // R_j whose centre lies at (x_left + R_j, 0) with |x_i - c| + r_i = R_j for that particle.
+  const double Rj  = jaw_radius(p, scene);
+  double       vol = 0, xl = 1e300, xr = -1e300, rmin = 1e300;
   for (std::size_t i = 0; i < out.particles.size(); ++i)
   {
     const double r = out.particles.radius[i];
+    const Vec3&  x = out.particles.pos[i];
     vol += 4.0 / 3.0 * M_PI * r * r * r;
-    xl   = std::min(xl, out.particles.pos[i].x - r);
-    xr   = std::max(xr, out.particles.pos[i].x + r);
-    rmin = std::min(rmin, r);
+    const double reach = Rj > 0 ? Rj - std::sqrt((Rj - r) * (Rj - r) - x.y * x.y) : r;
+    xl                 = std::min(xl, x.x - reach);
+    xr                 = std::max(xr, x.x + reach);
+    rmin               = std::min(rmin, r);
   }
   out.solid_fraction            = vol / shape.volume();
   out.porosity                  = 1 - out.solid_fraction;
@@ -447,6 +479,7 @@ Specimen3D build_specimen(const Scene& scene, int threads)
   out.platens.enabled           = true;
   out.platens.x_left            = xl;
   out.platens.x_right           = xr;
+  out.platens.jaw_radius        = Rj;
   out.platens.step_displacement = p.real("platen.step_displacement");
   out.platens.ramp_steps        = p.integer("platen.ramp_steps");
   out.platens.servo             = p.text("platen.servo") == "energy_ratio";

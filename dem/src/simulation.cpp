@@ -432,19 +432,36 @@ void Simulation::list_platen_candidates()
   const double              margin = 2 * opt_.skin;
   std::vector<std::int32_t> next;
   for (std::size_t i = 0; i < n; ++i)
-  {
-    const double r = p_.radius[i];
-    if (!removed_[i] && (p_.pos[i].x - r - platens_.x_left < margin ||
-                         platens_.x_right - (p_.pos[i].x + r) < margin))
+    if (!removed_[i] &&
+        (-platen_overlap(0, i).overlap < margin || -platen_overlap(1, i).overlap < margin))
       next.push_back(static_cast<std::int32_t>(i));
-  }
   platen_list_.swap(next);
   platen_list_xl_    = platens_.x_left;
   platen_list_xr_    = platens_.x_right;
   platen_list_stale_ = false;
 }
 
-// Platens: planes x = x_left (normal +x) and x = x_right (normal -x); docs/dem-model.md Eq. 18.
+// Overlap of particle i with platen `side` (0 left, 1 right; negative: the gap) and the unit
+// normal from the platen to the particle. Flat platens: the planes x = x_left (normal +x) and
+// x = x_right (normal -x). Curved jaws of radius R_j: the circles about c = (x_left + R_j, 0)
+// and (x_right - R_j, 0) in the x-y plane; the specimen lies inside both, and the overlap is
+// |x_i - c| + r_i - R_j with the normal (c - x_i) / |c - x_i| (+-x at the jaws' apex).
+Simulation::PlatenOverlap Simulation::platen_overlap(int side, std::size_t i) const
+{
+  const Vec3&  x  = p_.pos[i];
+  const double r  = p_.radius[i];
+  const double Rj = platens_.jaw_radius;
+  if (Rj <= 0)
+    return side == 0 ? PlatenOverlap{platens_.x_left - (x.x - r), {1.0, 0, 0}}
+                     : PlatenOverlap{(x.x + r) - platens_.x_right, {-1.0, 0, 0}};
+  const Vec3   c  = {side == 0 ? platens_.x_left + Rj : platens_.x_right - Rj, 0, x.z};
+  const Vec3   dc = c - x;
+  const double d  = norm(dc);
+  return {d + r - Rj, d > 0 ? (1.0 / d) * dc : Vec3{side == 0 ? 1.0 : -1.0, 0, 0}};
+}
+
+// Platens: planes x = x_left (normal +x) and x = x_right (normal -x), or curved jaws
+// (platen_overlap()); docs/dem-model.md Eq. 18.
 // The fast path computes the listed candidates (list_platen_candidates()), the reference path
 // every particle.
 void Simulation::compute_platens()
@@ -468,16 +485,16 @@ void Simulation::compute_platens()
     const double r = p_.radius[i];
     for (int side = 0; side < 2; ++side)
     {
-      const double ov =
-          side == 0 ? platens_.x_left - (p_.pos[i].x - r) : (p_.pos[i].x + r) - platens_.x_right;
-      Vec3& hist = side == 0 ? wall_fs_left_[i] : wall_fs_right_[i];
+      const PlatenOverlap g    = platen_overlap(side, i);
+      const double        ov   = g.overlap;
+      Vec3&               hist = side == 0 ? wall_fs_left_[i] : wall_fs_right_[i];
       if (ov <= 0 || removed_[i])
       {
         hist = {};
         continue;
       }
       PairKinematics k;
-      k.n               = {side == 0 ? 1.0 : -1.0, 0, 0};
+      k.n               = g.normal;
       k.overlap         = ov;
       k.d               = r - ov;
       k.cj              = -(r - 0.5 * ov) * k.n;

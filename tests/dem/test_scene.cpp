@@ -204,6 +204,13 @@ TEST(DemScene, BadScenesGiveClearErrors)
   EXPECT_NE(m9.find("packing.band_source"), std::string::npos) << m9;
   EXPECT_NE(m9.find("carved"), std::string::npos) << m9;
   EXPECT_NE(m9.find("own"), std::string::npos) << m9;
+  // Curved jaws: larger than the disc, and not with flats.
+  const std::string m10 = message(write_scene("bad10", "[platen]\njaw_radius_ratio = 0.8"));
+  EXPECT_NE(m10.find("'platen.jaw_radius_ratio': value 0.8 must exceed 1"), std::string::npos)
+      << m10;
+  const std::string m11 =
+      message(write_scene("bad11", "[platen]\njaw_radius_ratio = 1.5\nflat_width = 1e-3"));
+  EXPECT_NE(m11.find("with platen.flat_width = 0.001"), std::string::npos) << m11;
 }
 
 TEST(DemScene, UnstableTimeStepStopsTheRunWithoutResults)

@@ -47,6 +47,10 @@ struct Platens
   double           x_left = 0, x_right = 0; ///< current positions [m]
   double           step_displacement = 0;   ///< travel of each platen per step [m]
   long             ramp_steps        = 0;   ///< linear speed ramp at the start
+  /// Curved jaws (loading arcs, docs/dem-model.md Sect. 6): > 0, each platen is the cylinder of
+  /// this radius about z that touches the plane x = x_left (x_right) at y = 0, concave towards
+  /// the specimen; 0: flat platens.
+  double           jaw_radius = 0; ///< [m]
   PlatenContactLaw law;
   /// Quasi-static servo (docs/dem-model.md Sect. 6, Eq. 18a): from the first broken bond on,
   /// while E_k > servo_ratio (E_c + E_b) the platens move at the speed factor
@@ -175,6 +179,12 @@ private:
   void compute_contacts();       // (for, nowait)
   void compute_platens();        // (for) the platens' candidates (all: reference paths)
   void list_platen_candidates(); // the particles near a platen
+  struct PlatenOverlap
+  {
+    double overlap; ///< [m], negative: the gap
+    Vec3   normal;  ///< from the platen to the particle
+  };
+  PlatenOverlap platen_overlap(int side, std::size_t i) const;
   void gather_and_integrate();   // (for) force sum in fixed order, then central difference
   void partial_sums();           // (for) block sums of the energy terms
   void handle_escapes();         // escape check, loose-fragment removal
