@@ -211,17 +211,48 @@ void Simulation::compute_bonds()
                             opt_.dt);
 }
 
-// Bond k's results into the bond and output arrays; a bond that reaches its strength (a NaN
-// index too: the energy check then stops the run) is listed in `breaks`.
-[[gnu::always_inline]] inline void
-Simulation::store_bond(long k, const BondForces& s, const PairForce& f, std::vector<Break>& breaks)
+// Bond k's output slot and energy, stored past the caches where the target has streaming
+// stores: a tile of bonds writes whole lines of bout_ and be_ (both line-aligned), which are not
+// read back before the gather, so the cache need not fetch them first (80 bytes a bond less
+// from memory). The values are those of store_bond()'s plain stores.
+[[gnu::always_inline]] inline void Simulation::stream_output(long k, const PairForce& f)
+{
+#if defined(__SSE2__) && defined(__x86_64__)
+  const double v[9] = {
+      f.f_j.x, f.f_j.y, f.f_j.z, f.m_i.x, f.m_i.y, f.m_i.z, f.m_j.x, f.m_j.y, f.m_j.z};
+  auto* dst = reinterpret_cast<long long*>(&bout_[k]);
+  for (int q = 0; q < 9; ++q)
+  {
+    long long w;
+    std::memcpy(&w, &v[q], sizeof w);
+    _mm_stream_si64(dst + q, w);
+  }
+  long long e;
+  std::memcpy(&e, &f.energy, sizeof e);
+  _mm_stream_si64(reinterpret_cast<long long*>(&be_[k]), e);
+#else
+  bout_[k] = {f.f_j, {f.m_i, f.m_j}};
+  be_[k]   = f.energy;
+#endif
+}
+
+// Bond k's results into the bond and output arrays (the output streamed past the caches, or
+// plain stores); a bond that reaches its strength (a NaN index too: the energy check then stops
+// the run) is listed in `breaks`.
+[[gnu::always_inline]] inline void Simulation::store_bond(
+    long k, const BondForces& s, const PairForce& f, std::vector<Break>& breaks, bool streamed)
 {
   b_.fn[k] = s.fn;
   b_.fs[k] = s.fs;
   b_.mt[k] = s.mt;
   b_.mb[k] = s.mb;
-  bout_[k] = {f.f_j, {f.m_i, f.m_j}};
-  be_[k]   = f.energy;
+  if (streamed)
+    stream_output(k, f);
+  else
+  {
+    bout_[k] = {f.f_j, {f.m_i, f.m_j}};
+    be_[k]   = f.energy;
+  }
   if (!(f.breaking < 1.0))
     breaks.push_back({static_cast<std::int32_t>(k), f.mode});
 }
@@ -238,7 +269,7 @@ void Simulation::compute_bonds_one_by_one(std::vector<Break>& breaks)
     const auto         kin = pair_kinematics(i, j);
     BondForces         s{b_.fn[k], b_.fs[k], b_.mt[k], b_.mb[k]};
     const PairForce    f = ParallelBondLaw::compute_fast(kin, bc_.at(k), s);
-    store_bond(k, s, f, breaks);
+    store_bond(k, s, f, breaks, false);
   }
 }
 
@@ -281,46 +312,13 @@ void Simulation::compute_bonds_in_lanes(std::vector<Break>& breaks)
         stream_output(k, PairForce{}); // (the zeros it holds)
         continue;
       }
-      const BondForces s = lanes::state(o, l);
-      const PairForce  f = lanes::force(o, l);
-      b_.fn[k]           = s.fn;
-      b_.fs[k]           = s.fs;
-      b_.mt[k]           = s.mt;
-      b_.mb[k]           = s.mb;
-      stream_output(k, f);
-      if (!(f.breaking < 1.0))
-        breaks.push_back({static_cast<std::int32_t>(k), f.mode});
+      store_bond(k, lanes::state(o, l), lanes::force(o, l), breaks, true);
     }
   }
-#if defined(__SSE2__)
+#if defined(__SSE2__) && defined(__x86_64__)
   _mm_sfence(); // the streamed lines are written before the barrier lets the gather read them
 #endif
 #pragma omp barrier
-}
-
-// Bond k's output slot and energy, stored past the caches where the target has streaming
-// stores: a tile of bonds writes whole lines of bout_ and be_ (both line-aligned), which are not
-// read back before the gather, so the cache need not fetch them first (80 bytes a bond less
-// from memory). The values are those store_bond() writes.
-[[gnu::always_inline]] inline void Simulation::stream_output(long k, const PairForce& f)
-{
-#if defined(__SSE2__) && defined(__x86_64__)
-  const double v[9] = {
-      f.f_j.x, f.f_j.y, f.f_j.z, f.m_i.x, f.m_i.y, f.m_i.z, f.m_j.x, f.m_j.y, f.m_j.z};
-  auto* dst = reinterpret_cast<long long*>(&bout_[k]);
-  for (int q = 0; q < 9; ++q)
-  {
-    long long w;
-    std::memcpy(&w, &v[q], sizeof w);
-    _mm_stream_si64(dst + q, w);
-  }
-  long long e;
-  std::memcpy(&e, &f.energy, sizeof e);
-  _mm_stream_si64(reinterpret_cast<long long*>(&be_[k]), e);
-#else
-  bout_[k] = {f.f_j, {f.m_i, f.m_j}};
-  be_[k]   = f.energy;
-#endif
 }
 
 // Breaks are handled serially in bond order, so the event catalogue is the same for any

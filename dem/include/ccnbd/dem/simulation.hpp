@@ -249,7 +249,8 @@ private:
   std::vector<ThreadScratch> ts_;
   void compute_bonds_one_by_one(std::vector<Break>& breaks); // the two paths of compute_bonds()
   void compute_bonds_in_lanes(std::vector<Break>& breaks);
-  void store_bond(long k, const BondForces& s, const PairForce& f, std::vector<Break>& breaks);
+  void store_bond(
+      long k, const BondForces& s, const PairForce& f, std::vector<Break>& breaks, bool streamed);
   void stream_output(long k, const PairForce& f);
   std::vector<double>        partial_; ///< block sums of the energy terms (partial_sums())
   long                       nblk_b_ = 0, nblk_c_ = 0, nblk_p_ = 0;
