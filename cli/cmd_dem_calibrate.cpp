@@ -70,6 +70,10 @@ void add_calibrate(CLI::App& dem, Common& common)
                   "runs stop below this fraction of the peak after it")
       ->check(CLI::Range(0.05, 0.99))
       ->capture_default_str();
+  cmd->add_option("--material-out",
+                  a->o.material_out,
+                  "when converged, also write the calibrated material file (the scaled keys, the "
+                  "scenes' identity, targets, residuals, iterations; `ccnbd report --dem-material`)");
   cmd->add_option("-t,--threads", a->o.threads, "OpenMP threads")->check(CLI::Range(1, 1024));
   cmd->callback(
       [a, &common]
@@ -107,7 +111,8 @@ void add_calibrate(CLI::App& dem, Common& common)
                     "ratio factor %.5g; P_max %.6g N, E %.6g Pa\n",
                     r.iterations.size(), r.factors.strength, r.factors.modulus, r.factors.ratio,
                     L.response.peak_force, L.response.youngs_modulus);
-        log::info("wrote " + o.out_dir + "/calibration.json");
+        log::info("wrote " + o.out_dir + "/calibration.json" +
+                  (o.material_out.empty() ? "" : " and " + o.material_out));
       });
 }
 } // namespace

@@ -268,6 +268,23 @@ compare::Method fem_curved_stage(const std::vector<std::string>& sets)
         r.flag(t.substr(0, t.find(':')), "front_ystar.json: " + t);
       }
     r.details        = j;
+    // The toolkit's consistency check (issue 26): LEFM on the same DEM run, its own peak force
+    // with the FEM Y* of its own critical front (Eq. 1), against that run's G-method K_IC.
+    if (dem->details.contains("seeds") && !dem->details["seeds"].empty())
+    {
+      const auto&  run   = dem->details["seeds"][0];
+      const double p_run = run.value("peak_force_N", 0.0), k_g = run.value("kic_plane_strain_Pa_sqrt_m", 0.0);
+      const double k_lefm = compare::kic_from_ystar(p_run, s.B, s.D(), r.ystar);
+      r.details["same_run_check"] = {
+          {"seed", run.value("seed", -1L)},
+          {"dem_peak_force_N", p_run},
+          {"kic_lefm_Pa_sqrt_m", k_lefm},
+          {"kic_gmethod_Pa_sqrt_m", k_g},
+          {"kic_gmethod_regression_u_Pa_sqrt_m", run.value("kic_regression_uncertainty_Pa_sqrt_m", 0.0)},
+          {"gmethod_over_lefm_minus_1", k_lefm > 0 ? k_g / k_lefm - 1 : 0.0},
+          {"rule", "K_LEFM = P_max(run) Y*(the run's critical front) / (B sqrt(D)), the same DEM "
+                   "run as the G-method's K_IC (the first seed, whose front this stage meshes)"}};
+    }
     r.compute_wall_s = seconds_since(t0);
     r.artifacts["front_K_csv"] = dir + "/front_K.csv";
     r.artifacts["parameters"]  = dir + "/parameters.toml";

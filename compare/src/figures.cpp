@@ -156,23 +156,19 @@ Figure energy_partition_figure(const Specimen& s, const MethodResult& dem)
   } books[] = {{"E_w_J", "boundary work E_w"},      {"E_c_J", "contact strain E_c"},
                {"E_b_J", "bond strain E_b"},        {"E_k_J", "kinetic E_k"},
                {"E_f_J", "friction E_f"},           {"E_d_J", "damping E_d"},
-               {"E_s_J", "fracture E_s"}};
+               {"E_s_J", "Eq. 8 residual E_s + E_d"}};
   const double dmax = *std::max_element(d.begin(), d.end());
-  // AE rate: events per displacement increment in 60 equal bins of the displacement.
-  const int           nb = 60;
-  const double        w  = dmax / nb;
-  std::vector<double> count(nb, 0.0);
+  // AE: the cumulative count of events against the displacement (a rate's last bins, where the
+  // crack runs through, hold ~50 000 events/mm and flatten everything before the peak).
   const auto          ae = read_csv_table(apath);
-  const auto          ad = ae.values("displacement_m");
-  for (double x : ad)
-    if (x >= 0 && x <= dmax)
-      count[std::min(nb - 1, static_cast<int>(x / w))] += 1;
-  std::vector<double> bx, brate;
-  for (int b = 0; b < nb; ++b)
-  {
-    bx.push_back(b * w), brate.push_back(count[b] / w);
-    bx.push_back((b + 1) * w), brate.push_back(count[b] / w);
-  }
+  auto                ad = ae.values("displacement_m");
+  std::sort(ad.begin(), ad.end());
+  auto cumulative = [&](double x) {
+    return static_cast<double>(std::upper_bound(ad.begin(), ad.end(), x) - ad.begin());
+  };
+  std::vector<double> bx, bcum;
+  for (std::size_t i = 0; i < d.size(); ++i)
+    bx.push_back(d[i]), bcum.push_back(cumulative(d[i]));
   std::vector<std::string> cols = {"displacement_m"};
   if (fcol >= 0)
     cols.push_back("force_N");
@@ -192,9 +188,18 @@ Figure energy_partition_figure(const Specimen& s, const MethodResult& dem)
       cols.push_back(b.col);
       pe.series.push_back(series(b.label, d, colv.back(), 1e3, 1.0));
     }
-  pa.title  = s.name + ": AE rate (" + std::to_string(ad.size()) + " events)";
-  pa.ylabel = "AE rate [events/mm]";
-  pa.series.push_back(series("AE rate", bx, brate, 1e3, 1e-3));
+  if (e.find_column({"E_s_J"}) >= 0 && e.find_column({"E_d_J"}) >= 0)
+  {
+    const auto res = e.values("E_s_J"), damp = e.values("E_d_J");
+    colv.emplace_back();
+    for (std::size_t i = 0; i < res.size(); ++i)
+      colv.back().push_back(res[i] - damp[i]);
+    cols.push_back("E_s_fracture_J");
+    pe.series.push_back(series("fracture E_s (residual less E_d; Fig. 7)", d, colv.back(), 1e3, 1.0));
+  }
+  pa.title  = s.name + ": acoustic emission (" + std::to_string(ad.size()) + " events)";
+  pa.ylabel = "cumulative AE events";
+  pa.series.push_back(series("AE events (broken bonds)", bx, bcum, 1e3, 1.0));
   pa.series.back().color = "#555555";
   pa.ymin = 0;
   pf.title  = s.name + ": loading force";
@@ -209,7 +214,7 @@ Figure energy_partition_figure(const Specimen& s, const MethodResult& dem)
   std::ostringstream csv;
   for (std::size_t c = 0; c < cols.size(); ++c)
     csv << (c ? "," : "") << cols[c];
-  csv << ",ae_rate_per_m\n";
+  csv << ",ae_cumulative_events\n";
   for (std::size_t i = 0; i < d.size(); ++i)
   {
     csv << g9(d[i]);
@@ -217,7 +222,7 @@ Figure energy_partition_figure(const Specimen& s, const MethodResult& dem)
       csv << "," << g9(f[i]);
     for (const auto& v : colv)
       csv << "," << g9(v[i]);
-    csv << "," << g9(count[std::clamp(static_cast<int>(d[i] / w), 0, nb - 1)] / w) << "\n";
+    csv << "," << g9(bcum[i]) << "\n";
   }
   return drawn_figure(
       id,
@@ -225,8 +230,10 @@ Figure energy_partition_figure(const Specimen& s, const MethodResult& dem)
       stack_svgs({svg::to_svg(pe), svg::to_svg(pa), svg::to_svg(pf)}),
       csv.str(),
       "Energy books of the DEM test of " + s.name +
-          " (Eqs. 4-8; E_s is the accumulated fracture energy), the AE rate (broken bonds "
-          "per mm of platen displacement, 60 bins) and the force, as in the paper's Fig. 4. "
+          " (Eqs. 4-8), the cumulative count of AE events (broken bonds) and the force, as in "
+          "the paper's Fig. 4. The Eq. 8 residual (E_w less the strain, kinetic, friction and "
+          "ejected particles' energies) holds the fracture energy E_s and the damping work E_d; "
+          "the G-method (Fig. 7) uses E_s alone, the residual less E_d, drawn here too. "
           "From " +
           epath + " and " + apath + ".");
 }
@@ -318,33 +325,55 @@ Figure energy_area_figure(const Specimen& s, const MethodResult& dem)
   svg::Plot  p;
   p.title  = s.name + ": accumulated fracture energy against fracture area";
   p.xlabel = "fracture area A [mm^2]";
-  p.ylabel = "fracture energy E_s [J]";
+  p.ylabel = "fracture energy E_s [J] (Eq. 8 residual less the damping work E_d)";
   p.width  = 900;
   p.series.push_back(series("DEM samples", A, E, 1e6, 1.0, svg::Series::Style::points));
-  std::vector<double> fit(A.size(), nan_v);
-  std::string         fit_text = "no regression group";
-  const nlohmann::json* best   = nullptr;
+  // Every regression group's fit (thin), then the G the method uses (bold): the weighted mean
+  // slope drawn through the centroid of the widest group's samples, over that window.
+  std::vector<double>   fit(A.size(), nan_v);
+  const double          G_used   = j.value("G_J_per_m2", nan_v);
   const auto            groups   = j.value("groups", nlohmann::json::array());
+  const nlohmann::json* widest   = nullptr;
+  std::string           fit_text = "no regression group";
   for (const auto& g : groups)
-    if (!best || g.value("n", 0) > best->value("n", 0))
-      best = &g;
-  if (best)
   {
-    const double G = best->value("G_J_per_m2", 0.0), c = best->value("intercept_J", 0.0);
-    const auto   i0 = std::min<std::size_t>(best->value("first_sample", 0), A.size() - 1);
-    const auto   i1 = std::min<std::size_t>(best->value("last_sample", 0), A.size() - 1);
+    if (!widest || g.value("n", 0) > widest->value("n", 0))
+      widest = &g;
+    const double G = g.value("G_J_per_m2", 0.0), c = g.value("intercept_J", 0.0);
+    const auto   i0 = std::min<std::size_t>(g.value("first_sample", 0), A.size() - 1);
+    const auto   i1 = std::min<std::size_t>(g.value("last_sample", 0), A.size() - 1);
     svg::Series  l;
-    for (std::size_t i = i0; i <= i1; ++i)
-      fit[i] = c + G * A[i];
-    l.x      = {1e6 * A[i0], 1e6 * A[i1]};
-    l.y      = {c + G * A[i0], c + G * A[i1]};
-    l.dashed = true;
-    l.color  = "#d62728";
-    fit_text = "group " + std::to_string(best->value("group", 0)) + ", n = " +
-               std::to_string(best->value("n", 0)) + ", G = " + fmt(G, 1) + " J/m^2, R^2 = " +
-               fmt(best->value("R2", 0.0), 3);
-    l.label = "fit: G = " + fmt(G, 0) + " J/m^2";
+    l.x     = {1e6 * A[i0], 1e6 * A[i1]};
+    l.y     = {c + G * A[i0], c + G * A[i1]};
+    l.color = "#9ecae1";
+    l.label = &g == &groups.front() ? "each group's fit (" + std::to_string(groups.size()) +
+                                          " groups, slopes " +
+                                          fmt(groups.front().value("G_J_per_m2", 0.0), 0) + "..." +
+                                          fmt(groups.back().value("G_J_per_m2", 0.0), 0) + " J/m^2)"
+                                    : "";
     p.series.push_back(l);
+  }
+  if (widest && std::isfinite(G_used))
+  {
+    const auto i0 = std::min<std::size_t>(widest->value("first_sample", 0), A.size() - 1);
+    const auto i1 = std::min<std::size_t>(widest->value("last_sample", 0), A.size() - 1);
+    double     ma = 0, me = 0;
+    for (std::size_t i = i0; i <= i1; ++i)
+      ma += A[i] / (i1 - i0 + 1), me += E[i] / (i1 - i0 + 1);
+    for (std::size_t i = i0; i <= i1; ++i)
+      fit[i] = me + G_used * (A[i] - ma);
+    svg::Series l;
+    l.x      = {1e6 * A[i0], 1e6 * A[i1]};
+    l.y      = {fit[i0], fit[i1]};
+    l.color  = "#d62728";
+    l.label  = "G used: " + fmt(G_used, 1) + " J/m^2";
+    p.series.push_back(l);
+    fit_text = "G = " + fmt(G_used, 1) + " J/m^2 +- " +
+               fmt(j.value("G_standard_uncertainty_J_per_m2", 0.0), 1) +
+               " (standard uncertainty, the nested groups taken as fully correlated), the "
+               "inverse-variance weighted mean of the groups' slopes, drawn through the centroid "
+               "of the widest group's samples (" +
+               std::to_string(widest->value("n", 0)) + " samples)";
   }
   if (j.contains("peak"))
   {
@@ -365,19 +394,20 @@ Figure energy_area_figure(const Specimen& s, const MethodResult& dem)
       }
   }
   std::ostringstream csv;
-  csv << "step,area_m2,E_s_J,regression_E_s_J\n";
+  csv << "step,area_m2,E_s_J,G_used_line_E_s_J,G_used_J_per_m2\n";
   const auto st = t.values("step");
   for (std::size_t i = 0; i < A.size(); ++i)
-    csv << g9(st[i]) << "," << g9(A[i]) << "," << g9(E[i]) << "," << g9(fit[i]) << "\n";
+    csv << g9(st[i]) << "," << g9(A[i]) << "," << g9(E[i]) << "," << g9(fit[i]) << ","
+        << g9(G_used) << "\n";
   return drawn_figure(
       id,
       title,
       svg::to_svg(p),
       csv.str(),
       "Accumulated fracture energy E_s against the fracture area A in the DEM test of " + s.name +
-          "; dashed: the linear regression of the widest group around the peak (" + fit_text +
-          "); the G-method's G = " + fmt(j.value("G_J_per_m2", 0.0), 1) +
-          " J/m^2 is the inverse-variance weighted mean over the groups (Eqs. 2-3; paper's Fig. 7). From " + path + ".");
+          " (E_s less the damping work); thin: each regression group's fit around the peak; "
+          "bold: the G the method uses, " + fit_text + " (Eqs. 2-3; paper's Fig. 7). From " +
+          path + ".");
 }
 
 } // namespace ccnbd::compare

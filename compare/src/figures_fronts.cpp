@@ -190,9 +190,18 @@ Figure front_K_figure(const Report& r)
             pts.push_back({z[i], yc >= 0 ? t.at(i, yc) * s.Pmax / (s.B * std::sqrt(s.D()))
                                          : t.at(i, kc)});
         std::sort(pts.begin(), pts.end());
+        // Colour by specimen, line style by method, a short name for people in the legend.
         svg::Series ser;
-        ser.label = s.name + " " + m.key + (front.empty() ? "" : " " + front);
-        ser.style = svg::Series::Style::line_points;
+        const auto  si = static_cast<std::size_t>(&s - r.set.specimens.data());
+        const std::string who = m.key == "fem_stca"     ? "straight front (STCA)"
+                                : m.key == "fem_curved" ? "DEM front"
+                                : m.key == "fem_isok"   ? "iso-K front"
+                                : m.key == "cohesive"   ? "cohesive front"
+                                                        : m.label;
+        ser.label  = s.name + ", " + who + (front.empty() ? "" : " " + front);
+        ser.color  = svg::palette_color(si);
+        ser.dashed = m.key != "fem_stca";
+        ser.style  = m.key == "fem_isok" ? svg::Series::Style::line_points : svg::Series::Style::line;
         for (const auto& [zz, k] : pts)
         {
           ser.x.push_back(1e3 * zz), ser.y.push_back(1e-6 * k);
@@ -218,7 +227,8 @@ Figure front_K_figure(const Report& r)
       "Stress intensity along the crack front (from J, 1/8 model: mid-thickness z = 0 "
       "to the ligament edge) at the crack length sampled nearest to each method's "
       "critical alpha_m, scaled to the test's P_max: K = Y*_local P_max/(B sqrt(D)). "
-      "A front with constant K is iso-K; the STCA front is not.");
+      "Colour: the specimen; solid: the straight front (STCA), dashed: the curved fronts "
+      "(points: iso-K). A front with constant K is iso-K; the STCA front is not.");
 }
 
 std::vector<Figure> report_figures(const Report& r, const FigureInputs& in)
@@ -244,7 +254,14 @@ std::vector<Figure> report_figures(const Report& r, const FigureInputs& in)
     f.push_back(critical_fronts_figure(s, r.results.at(s.name)));
   f.push_back(front_K_figure(r));
   f.push_back(fem_convergence_figure(in.fem_convergence_csv));
-  f.push_back(dem_resolution_figure(in.dem_resolution_csv));
+  // The study is of C-8: its reference lines are the SCB value and the paper's C-8 G-method K_IC.
+  std::vector<std::pair<double, std::string>> refs;
+  if (r.reference_kic > 0)
+    refs.push_back({r.reference_kic, "SCB reference"});
+  for (const auto& s : r.set.specimens)
+    if (const auto it = s.kic_published.find("g_method"); s.name == "C-8" && it != s.kic_published.end())
+      refs.push_back({it->second, "paper's G-method, C-8"});
+  f.push_back(dem_resolution_figure(in.dem_resolution_csv, refs));
   return f;
 }
 } // namespace ccnbd::compare

@@ -44,7 +44,9 @@ std::vector<Group> kic_groups(const Report& r)
     for (const auto& s : r.set.specimens)
     {
       const auto& res = r.results.at(s.name).at(m.key);
-      g.bars.push_back({res.computed ? res.kic / 1e6 : nan_v, 0, !res.flags.empty()});
+      g.bars.push_back({res.computed ? res.kic / 1e6 : nan_v,
+                        res.computed ? res.kic_half_width / 1e6 : 0.0,
+                        !res.flags.empty()});
       const auto it =
           m.paper_key.empty() ? s.kic_published.end() : s.kic_published.find(m.paper_key);
       any_paper = any_paper || it != s.kic_published.end();
@@ -205,8 +207,8 @@ Figure kic_by_method_figure(const Report& r)
   os << "</svg>\n";
 
   std::ostringstream csv, clip_text;
-  csv << "specimen,method,ystar,kic_Pa_sqrt_m,kic_sd_Pa_sqrt_m,computed,flagged,"
-         "clipped_at_axis_top,paper_kic_Pa_sqrt_m\n";
+  csv << "specimen,method,ystar,kic_Pa_sqrt_m,kic_sd_Pa_sqrt_m,kic_interval95_half_width_Pa_sqrt_m,"
+         "computed,flagged,clipped_at_axis_top,paper_kic_Pa_sqrt_m\n";
   for (std::size_t i = 0; i < r.methods.size(); ++i)
   {
     const auto& m  = r.methods[i];
@@ -218,7 +220,9 @@ Figure kic_by_method_figure(const Report& r)
       const auto  it =
           m.paper_key.empty() ? s.kic_published.end() : s.kic_published.find(m.paper_key);
       csv << s.name << "," << m.key << "," << g9(res.ystar > 0 ? res.ystar : nan_v) << ","
-          << g9(res.computed ? res.kic : nan_v) << ",," << (res.computed ? 1 : 0) << ","
+          << g9(res.computed ? res.kic : nan_v) << ",,"
+          << g9(res.computed && res.kic_half_width > 0 ? res.kic_half_width : nan_v) << ","
+          << (res.computed ? 1 : 0) << ","
           << (res.flags.empty() ? 0 : 1) << "," << (clip ? 1 : 0) << ","
           << g9(it != s.kic_published.end() ? it->second : nan_v) << "\n";
       if (clip)
@@ -226,7 +230,7 @@ Figure kic_by_method_figure(const Report& r)
                   << fmt(res.kic / 1e6, 2) << (res.flags.empty() ? "" : " (flagged)");
     }
     csv << "mean," << m.key << ",," << g9(ms.n ? ms.mean : nan_v) << ","
-        << g9(ms.n > 1 ? ms.sd : nan_v) << "," << ms.n << ",,"
+        << g9(ms.n > 1 ? ms.sd : nan_v) << ",," << ms.n << ",,"
         << (ms.n && ms.mean / 1e6 > axis.top ? 1 : 0) << ","
         << g9(ms.has_paper ? ms.paper_mean : nan_v) << "\n";
     if (ms.n && ms.mean / 1e6 > axis.top)
@@ -238,8 +242,10 @@ Figure kic_by_method_figure(const Report& r)
       "Fig. 8: K_IC by specimen and method",
       os.str(),
       csv.str(),
-      "K_IC of each specimen by each method that ran, with the mean and standard deviation "
-      "(error bar) per method, the values published by Xu et al. (grey) and the SCB reference "
+      "K_IC of each specimen by each method that ran (error bar on a cell: its 95 % interval, "
+      "where the method has one: the DEM G-method's over its packing seeds and regressions), "
+      "with the mean and standard deviation over the specimens (error bar) per method, the "
+      "values published by Xu et al. (grey) and the SCB reference "
       "(dashed). The axis (top " +
           fmt(axis.top, 2) +
           " MPa m^0.5) is set by the unflagged values, the paper's and the SCB line; a bar above " +

@@ -155,7 +155,8 @@ Figure fem_convergence_figure(const std::string& csv_path)
 // Issue 6, "speed and accuracy side by side": K_IC of each level (mean +- SD over its seeds)
 // against its mean wall time per run, with the finest level's band (its mean +- SD; +- the
 // study's tolerance when it has one run).
-Figure dem_resolution_figure(const std::string& csv_path)
+Figure dem_resolution_figure(const std::string&                                  csv_path,
+                             const std::vector<std::pair<double, std::string>>& reference_lines)
 {
   const std::string id = "dem_resolution", title = "Speed and accuracy of the DEM K_IC";
   if (csv_path.empty())
@@ -206,15 +207,52 @@ Figure dem_resolution_figure(const std::string& csv_path)
     p.series.push_back(b);
   }
   p.xmax = 1.05 * std::max(xmax, 1e-9);
+  // The same levels against the particle radius, with the reference values.
+  svg::Plot q;
+  q.title  = "G-method K_IC against the mean particle radius";
+  q.xlabel = "mean particle radius [mm]";
+  q.ylabel = p.ylabel;
+  q.width  = p.width;
+  q.xmin   = 0;
+  svg::Series rp{"levels, mean +- SD", {}, {}, svg::Series::Style::line_points};
+  rp.color    = pts.color;
+  double rmax = 0;
+  for (const auto& L : s.levels)
+  {
+    rp.x.push_back(1e3 * L.radius_mean), rp.y.push_back(L.kic_mean / 1e6);
+    rmax = std::max(rmax, 1e3 * L.radius_mean);
+    if (L.kic_sd > 0)
+    {
+      svg::Series bar{"", {1e3 * L.radius_mean, 1e3 * L.radius_mean},
+                      {(L.kic_mean - L.kic_sd) / 1e6, (L.kic_mean + L.kic_sd) / 1e6},
+                      svg::Series::Style::line};
+      bar.color = "#444444";
+      q.series.push_back(bar);
+    }
+  }
+  q.series.push_back(rp);
+  q.xmax = 1.05 * std::max(rmax, 1e-9);
+  for (std::size_t k = 0; k < reference_lines.size(); ++k)
+  {
+    svg::Series l{reference_lines[k].second + " " + fmt(reference_lines[k].first / 1e6, 3),
+                  {0, *q.xmax},
+                  {reference_lines[k].first / 1e6, reference_lines[k].first / 1e6},
+                  svg::Series::Style::line};
+    l.dashed = true;
+    l.color  = k == 0 ? "#000000" : "#888888";
+    q.series.push_back(l);
+  }
   return drawn_figure(
       id,
       title,
-      svg::to_svg(p),
+      stack_svgs({svg::to_svg(p), svg::to_svg(q)}),
       csv.str(),
       "K_IC of the G-method (plane strain) at each resolution level of the DEM study, mean +- "
       "standard deviation over its seeds, against the mean wall time per run (DEM run plus "
       "G-method); dashed: the band of the finest level (" +
-          band_label + "). " + (s.note.empty() ? std::string() : "Study: " + s.note + ". ") +
+          band_label + "); below, the same levels against the mean particle radius" +
+          (reference_lines.empty() ? std::string() : ", dashed: the reference values") + ". " +
+          (s.note.empty() ? std::string() : "Study: " + s.note + ". ") +
           "From " + csv_path + ".");
 }
 } // namespace ccnbd::compare

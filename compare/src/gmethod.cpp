@@ -265,8 +265,18 @@ void combine_group_slopes(GMethodResult& r)
       wg += g.fit.slope / (se * se);
     }
   }
-  r.G_unweighted = plain;
-  r.G_mean       = exact || !(wsum > 0) ? plain : wg / wsum;
+  const bool weighted = !exact && wsum > 0;
+  r.G_unweighted      = plain;
+  r.G_mean            = weighted ? wg / wsum : plain;
+  // Fully correlated groups (nested windows): se of sum w_k G_k / sum w_k is sum w_k se_k / sum w_k.
+  double wse = 0, wn = 0;
+  for (const auto& g : r.groups)
+  {
+    const double se = g.fit.slope_se, w = weighted ? 1 / (se * se) : 1.0;
+    wse += w * se;
+    wn += w;
+  }
+  r.G_se = wn > 0 ? wse / wn : 0.0;
   double ss      = 0;
   for (const auto& g : r.groups)
     ss += (g.fit.slope - plain) * (g.fit.slope - plain);

@@ -243,6 +243,10 @@ nlohmann::json to_json(const GMethodReport& r, const GMethodOptions& o)
   j["G_J_per_m2"]                = r.regression.G_mean;
   j["G_sd_over_groups_J_per_m2"] = r.regression.G_sd;
   j["G_unweighted_mean_J_per_m2"] = r.regression.G_unweighted;
+  j["G_standard_uncertainty_J_per_m2"] = r.regression.G_se;
+  j["G_uncertainty_rule"] =
+      "the groups' windows are nested, so their slopes are taken as fully correlated: "
+      "sum w_k se_k / sum w_k with the weights of G";
   j["G_combination"] = "inverse-variance (1/se^2) weighted mean of the groups' slopes";
   j["kic_plane_strain_Pa_sqrt_m"] = r.kic_plane_strain;
   j["kic_plane_stress_Pa_sqrt_m"] = r.kic_plane_stress;

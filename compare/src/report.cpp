@@ -248,6 +248,8 @@ nlohmann::json to_json(const Report& r)
       if (res.computed)
       {
         c["kic_Pa_sqrt_m"] = res.kic;
+        if (res.kic_half_width > 0)
+          c["kic_interval95_half_width_Pa_sqrt_m"] = res.kic_half_width;
         if (res.ystar > 0)
           c["ystar"] = res.ystar;
       }
@@ -284,6 +286,7 @@ nlohmann::json to_json(const Report& r)
     }
     sum.push_back(e);
   }
+  j["findings"] = report_findings(r);
   auto& st = j["stability"];
   st       = nlohmann::json::array();
   for (const auto& s : stability_rows(r))
@@ -334,7 +337,8 @@ Table specimen_table(const Report& r)
     {
       const auto& res = r.results.at(s.name).at(m.key);
       std::string cell =
-        res.computed ? (res.ystar > 0 ? fmt(res.ystar, 3) + " / " : "") + fmt(res.kic / 1e6, 3)
+        res.computed ? (res.ystar > 0 ? fmt(res.ystar, 3) + " / " : "") + fmt(res.kic / 1e6, 3) +
+                           (res.kic_half_width > 0 ? " +- " + fmt(res.kic_half_width / 1e6, 3) : "")
                      : "not computed: " + res.reason;
       if (!res.flags.empty())
         cell += " (flagged)";
@@ -363,14 +367,44 @@ Table summary_table(const Report& r)
   return t;
 }
 
+// One row per method and cause (the flag), the cells it hit and its first reason: the full list,
+// one row per flag and cell, is results.json "stability".
 Table stability_table(const Report& r)
 {
   Table t;
-  t.header = {"method", "specimen", "flag", "reason"};
+  t.header = {"method", "flag", "specimens", "rows", "first reason"};
+  std::vector<std::pair<std::string, std::string>>    keys;
+  std::map<std::pair<std::string, std::string>, std::vector<StabilityRow>> by;
   for (const auto& s : stability_rows(r))
-    t.rows.push_back({s.method, s.specimen, s.flag, s.reason});
+  {
+    const auto k = std::make_pair(s.method, s.flag);
+    if (!by.count(k))
+      keys.push_back(k);
+    by[k].push_back(s);
+  }
+  for (const auto& k : keys)
+  {
+    const auto&              rows = by[k];
+    std::vector<std::string> specimens;
+    for (const auto& x : rows)
+      if (std::find(specimens.begin(), specimens.end(), x.specimen) == specimens.end())
+        specimens.push_back(x.specimen);
+    std::string sp;
+    for (const auto& x : specimens)
+      sp += (sp.empty() ? "" : ", ") + x;
+    t.rows.push_back({k.first, k.second, sp, std::to_string(rows.size()), rows.front().reason});
+  }
   return t;
 }
+
+// What the flags' thresholds are, below the stability table.
+const char* stability_thresholds =
+    "One row per method and flag; every row with its reason is in results.json \"stability\". "
+    "Thresholds: poor R^2: a G-method regression group with R^2 < 0.95, or R^2 falling by more "
+    "than 0.02 from the narrower group; too few AE events: < 50 up to the peak; energy imbalance: "
+    "> 2 % of the boundary work; calibration not reproduced: the seeds' mean DEM peak force more "
+    "than 2 % off the calibration target; P_max off the test: more than 10 % off another "
+    "specimen's test.";
 
 std::string link(const Report& r, const std::string& path)
 {
@@ -482,7 +516,10 @@ std::string to_markdown(const Report& r)
   std::ostringstream os;
   os << "# CCNBD fracture toughness: comparison report\n\n"
      << "Specimens: `" << r.set.path << "`. Reference K_IC by SCB: " << fmt(r.reference_kic / 1e6, 2)
-     << " MPa m^0.5 (" << r.reference_source << ").\n\n## K_IC by specimen and method\n\n"
+     << " MPa m^0.5 (" << r.reference_source << ").\n\n## Findings\n\n";
+  for (const auto& x : report_findings(r))
+    os << "* " << x << "\n";
+  os << "\n## K_IC by specimen and method\n\n"
      << markdown(specimen_table(r)) << "\n## Summary against the SCB reference\n\n"
      << markdown(summary_table(r))
      << "\n'paper' columns: the values published by Xu et al. for the same specimens.\n\n"
@@ -498,7 +535,8 @@ std::string to_markdown(const Report& r)
   }
   const auto st = stability_table(r);
   os << "## Stability: where a method failed or was flagged\n\n"
-     << (st.rows.empty() ? std::string("Nothing failed or was flagged.\n") : markdown(st))
+     << (st.rows.empty() ? std::string("Nothing failed or was flagged.\n")
+                         : markdown(st) + "\n" + stability_thresholds + "\n")
      << "\n## Provenance\n\n" << provenance_lines(r, false) << "\n" << markdown(stages_table(r));
   return os.str();
 }
@@ -519,7 +557,10 @@ std::string to_html(const Report& r)
      << "<h1>CCNBD fracture toughness: comparison report</h1>\n<p>Specimens: <code>"
      << html_escape(r.set.path) << "</code>. Reference K<sub>IC</sub> by SCB: "
      << fmt(r.reference_kic / 1e6, 2) << " MPa m<sup>0.5</sup> (" << html_escape(r.reference_source)
-     << ").</p>\n<h2>K<sub>IC</sub> by specimen and method</h2>\n"
+     << ").</p>\n<h2>Findings</h2>\n<ul>\n";
+  for (const auto& x : report_findings(r))
+    os << "<li>" << html_escape(x) << "</li>\n";
+  os << "</ul>\n<h2>K<sub>IC</sub> by specimen and method</h2>\n"
      << html(specimen_table(r)) << "<h2>Summary against the SCB reference</h2>\n"
      << html(summary_table(r))
      << "<p>'paper' columns: the values published by Xu et al. for the same specimens.</p>\n"
@@ -539,7 +580,8 @@ std::string to_html(const Report& r)
   }
   const auto st = stability_table(r);
   os << "<h2>Stability: where a method failed or was flagged</h2>\n"
-     << (st.rows.empty() ? std::string("<p>Nothing failed or was flagged.</p>\n") : html(st))
+     << (st.rows.empty() ? std::string("<p>Nothing failed or was flagged.</p>\n")
+                         : html(st) + "<p>" + html_escape(stability_thresholds) + "</p>\n")
      << "<h2>Provenance</h2>\n<ul>\n" << provenance_lines(r, true) << "</ul>\n"
      << html(stages_table(r), 6) << "</body>\n</html>\n";
   return os.str();

@@ -105,4 +105,67 @@ LinearFit linear_fit(const std::vector<double>& x, const std::vector<double>& y)
   fit.p_value      = std::isfinite(fit.f_stat) ? f_distribution_upper_tail(fit.f_stat, 1, n - 2) : 0;
   return fit;
 }
+
+double student_t_cdf(double t, double dof)
+{
+  if (!(dof > 0))
+    throw std::invalid_argument("student_t_cdf: degrees of freedom must be > 0");
+  if (std::isinf(dof))
+    return 0.5 * std::erfc(-t / std::sqrt(2.0));
+  const double tail = 0.5 * incomplete_beta(0.5 * dof, 0.5, dof / (dof + t * t));
+  return t >= 0 ? 1.0 - tail : tail;
+}
+
+double student_t_quantile(double p, double dof)
+{
+  if (!(p > 0 && p < 1))
+    throw std::invalid_argument("student_t_quantile: p must lie in (0, 1)");
+  if (p < 0.5)
+    return -student_t_quantile(1 - p, dof);
+  double lo = 0, hi = 1;
+  while (student_t_cdf(hi, dof) < p)
+    hi *= 2;
+  while (hi - lo > 1e-12 * std::max(1.0, hi))
+  {
+    const double mid = 0.5 * (lo + hi);
+    (student_t_cdf(mid, dof) < p ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+MeanInterval mean_interval(const std::vector<double>& v, const std::vector<double>& ureg,
+                           double level)
+{
+  if (v.empty())
+    throw std::invalid_argument("mean_interval: no values");
+  if (ureg.size() != v.size())
+    throw std::invalid_argument("mean_interval: " + std::to_string(v.size()) + " values but " +
+                                std::to_string(ureg.size()) + " regression uncertainties");
+  if (!(level > 0 && level < 1))
+    throw std::invalid_argument("mean_interval: level must lie in (0, 1)");
+  MeanInterval m;
+  m.n     = static_cast<int>(v.size());
+  m.level = level;
+  double su2 = 0;
+  for (std::size_t i = 0; i < v.size(); ++i)
+  {
+    if (!(ureg[i] >= 0))
+      throw std::invalid_argument("mean_interval: regression uncertainty " + std::to_string(i) +
+                                  " is negative or not a number");
+    m.mean += v[i] / m.n;
+    su2 += ureg[i] * ureg[i];
+  }
+  double ss = 0;
+  for (double x : v)
+    ss += (x - m.mean) * (x - m.mean);
+  m.sd     = m.n > 1 ? std::sqrt(ss / (m.n - 1)) : 0.0;
+  m.u_seed = m.sd / std::sqrt(static_cast<double>(m.n));
+  m.u_reg  = std::sqrt(su2) / m.n;
+  m.u      = std::hypot(m.u_seed, m.u_reg);
+  m.dof    = m.n > 1 && m.u_seed > 0
+                 ? (m.n - 1) * std::pow(m.u / m.u_seed, 4)
+                 : std::numeric_limits<double>::infinity();
+  m.half_width = student_t_quantile(0.5 * (1 + level), m.dof) * m.u;
+  return m;
+}
 } // namespace ccnbd::compare

@@ -3,6 +3,7 @@
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/log.hpp"
 #include "ccnbd/core/output.hpp"
+#include "ccnbd/dem/calibrated_material.hpp"
 #include "ccnbd/dem/scene.hpp"
 
 #include <algorithm>
@@ -293,6 +294,8 @@ CalibrationResult calibrate(const CalibrationOptions& o)
   if (t.youngs_modulus > 0 || t.poisson_ratio > 0)
     write_file_atomic(o.out_dir + "/calibrated_scene_modulus.toml",
                       calibrated_scene_text(o.modulus_scene, res.factors, 0));
+  if (!o.material_out.empty())
+    write_file_atomic(o.material_out, calibrated_material_text(o, res));
   return res;
 }
 } // namespace ccnbd::dem

@@ -4,7 +4,11 @@ element closed in order and unique ids, every table cell is filled, every method
 table shows the K_IC of results.json (3 decimals, MPa m^0.5) or 'not computed: <reason>', and
 every figure of results.json has its SVG and CSV or a reason. Usage: check_report.py DIR
 check_report.py --same DIR1 DIR2: the two reports' cells (computed, K_IC, Y*, reason, flags)
-are identical (e.g. --jobs 1 against --jobs 2)."""
+are identical (e.g. --jobs 1 against --jobs 2).
+check_report.py --seeds N DIR: every computed G-method cell holds N seeds in results.json, its
+K_IC is their mean, its 95 % interval is there and positive (and in the table), and its Fig. 7
+data file holds the G the method used (gmethod.json of the figures' seed)."""
+import csv
 import json
 import os
 import sys
@@ -97,10 +101,17 @@ def main(d):
                     fail.append("figure %s: no %s" % (fig["id"], fig[key]))
         elif not fig.get("reason"):
             fail.append("figure %s: not computed without a reason" % fig["id"])
-    stab = [t for t in page.tables if t and t[0] == ["method", "specimen", "flag", "reason"]]
+    # The stability table: one row per method and flag, counting results.json's rows.
+    stab = [t for t in page.tables if t and t[0] == ["method", "flag", "specimens", "rows",
+                                                     "first reason"]]
+    causes = {(x["method"], x["flag"]) for x in res["stability"]}
     rows = len(stab[0]) - 1 if stab else 0
-    if rows != len(res["stability"]):
-        fail.append("stability table: %d rows, results.json: %d" % (rows, len(res["stability"])))
+    if rows != len(causes):
+        fail.append("stability table: %d rows, results.json: %d causes" % (rows, len(causes)))
+    counted = sum(int(r[3]) for r in stab[0][1:]) if stab else 0
+    if counted != len(res["stability"]):
+        fail.append("stability table counts %d rows, results.json: %d" %
+                    (counted, len(res["stability"])))
     for f in fail:
         print("check_report: " + f)
     if fail:
@@ -135,7 +146,50 @@ def same(d1, d2):
     return 0
 
 
+def seeds(n, d):
+    with open(os.path.join(d, "results.json"), encoding="utf-8") as f:
+        res = json.load(f)
+    fail, cells = [], 0
+    for s in res["specimens"]:
+        c = s["methods"].get("g_method")
+        if not c or not c["computed"]:
+            continue
+        cells += 1
+        det, name = c["details"], s["specimen"]
+        ks = [x["kic_plane_strain_Pa_sqrt_m"] for x in det["seeds"]]
+        if len(ks) != n:
+            fail.append("%s: %d seeds, expected %d" % (name, len(ks), n))
+        if len({x["seed"] for x in det["seeds"]}) != len(ks):
+            fail.append("%s: repeated seeds %s" % (name, [x["seed"] for x in det["seeds"]]))
+        mean = sum(ks) / len(ks)
+        if abs(c["kic_Pa_sqrt_m"] - mean) > 1e-9 * abs(mean):
+            fail.append("%s: K_IC %r is not the seeds' mean %r" % (name, c["kic_Pa_sqrt_m"], mean))
+        iv = det.get("kic_interval", {})
+        hw = c.get("kic_interval95_half_width_Pa_sqrt_m", 0)
+        if not hw > 0 or abs(iv.get("half_width_Pa_sqrt_m", -1) - hw) > 1e-9 * hw:
+            fail.append("%s: no positive 95 %% interval (%r, %r)" % (name, hw, iv))
+        if iv.get("n_seeds") != n:
+            fail.append("%s: interval over %r seeds" % (name, iv.get("n_seeds")))
+        with open(c["files"]["gmethod_json"], encoding="utf-8") as f:
+            g_used = json.load(f)["G_J_per_m2"]
+        fig7 = os.path.join(d, "fig7_energy_area_%s.csv" % name)
+        with open(fig7, encoding="utf-8") as f:
+            rows = list(csv.DictReader(f))
+        g_fig = {float(r["G_used_J_per_m2"]) for r in rows}
+        if len(g_fig) != 1 or abs(g_fig.pop() - g_used) > 1e-6 * abs(g_used):
+            fail.append("%s: Fig. 7 data hold G %s, the method used %r" % (name, g_fig, g_used))
+    for x in fail:
+        print("check_report: " + x)
+    if fail or not cells:
+        print("check_report: no computed G-method cell" if not cells else "")
+        return 1
+    print("check_report: seeds ok, %d G-method cells with %d seeds" % (cells, n))
+    return 0
+
+
 if __name__ == "__main__":
+    if sys.argv[1] == "--seeds":
+        sys.exit(seeds(int(sys.argv[2]), sys.argv[3]))
     if sys.argv[1] == "--same":
         sys.exit(same(sys.argv[2], sys.argv[3]))
     sys.exit(main(sys.argv[1]))

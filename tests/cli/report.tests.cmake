@@ -46,6 +46,22 @@ ccnbd_cli_test(report_dem_run_unknown_specimen RC 2
                NOFILE ${work}/report_dem_run_unknown_specimen/out
                CMD report --specimens ${report_fx}/c8.csv --reference ${data}/reference-kic.csv
                    --dem-run C-9=${report_fx}/dem-C-8 --out ${work}/report_dem_run_unknown_specimen/out)
+# A calibrated material made for another scene (the jaws' material on the rigid-wall scene): exit
+# 2 before any stage, naming the material file, both scenes and the key that differs.
+ccnbd_cli_test(report_material_other_scene RC 2
+               OUT "dazhou-sandstone-calibrated-c8-coarse-jaws.toml: the material was calibrated on the scene .*ccnbd-c8-coarse-jaws.toml, not on .*ccnbd-c8-coarse.toml .*platen.jaw_radius_ratio = 0 in the scene, 1.5 in the material's"
+               NOFILE ${work}/report_material_other_scene/out
+               CMD report --specimens ${data}/dazhou-ccnbd.csv --methods isrm,g_method
+                   --dem-scene ${data}/scenes/ccnbd-c8-coarse.toml
+                   --dem-material ${data}/materials/dazhou-sandstone-calibrated-c8-coarse-jaws.toml
+                   --out ${work}/report_material_other_scene/out)
+ccnbd_cli_test(report_material_not_calibrated RC 2
+               OUT "dazhou-sandstone-table2.toml.*not a calibrated key"
+               NOFILE ${work}/report_material_not_calibrated/out
+               CMD report --specimens ${data}/dazhou-ccnbd.csv --methods isrm,g_method
+                   --dem-scene ${data}/scenes/ccnbd-c8-coarse-jaws.toml
+                   --dem-material ${data}/materials/dazhou-sandstone-table2.toml
+                   --out ${work}/report_material_not_calibrated/out)
 ccnbd_cli_test(report_fem_run_missing RC 2
                OUT "--fem-run: .*dem-C-8/ystar.json does not exist"
                NOFILE ${work}/report_fem_run_missing/out
@@ -72,3 +88,21 @@ ccnbd_cli_test(report_bad_isok_set RC 2 OUT "--isok-set.*isok.nodes"
                NOFILE ${work}/report_bad_isok_set/out
                CMD report --specimens ${report_fx}/c8.csv --reference ${data}/reference-kic.csv
                    --isok-set isok.nodes=1 --out ${work}/report_bad_isok_set/out)
+
+# The G-method stage over packing seeds: two seeds of the coarsest C-8 scene (1.9 mm particles,
+# about 10 s a run) with the scene's own micro-parameters; each cell is the seeds' mean with its
+# 95 % interval, results.json keeps every seed, Fig. 7's data hold the G used (check_report.py
+# --seeds).
+ccnbd_cli_test(report_gmethod_seeds RC 0 OUT "stage 1/1: g_method on C-8: K_IC [0-9.]+ MPa.*wrote"
+               CMD report --specimens ${report_fx}/c8.csv --reference ${data}/reference-kic.csv
+                   --methods g_method --dem-scene ${data}/scenes/ccnbd-c8-level0.toml
+                   --dem-material none --dem-seeds 2 --jobs 1 --threads 2 --no-png
+                   --out ${work}/report_gmethod_seeds/out)
+set_tests_properties(cli.report_gmethod_seeds PROPERTIES FIXTURES_SETUP report_gmethod_seeds)
+if(CCNBD_PYTHON3)
+  add_test(NAME cli.report_gmethod_seeds_check
+           COMMAND ${CCNBD_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_report.py --seeds 2
+                   ${work}/report_gmethod_seeds/out)
+  set_tests_properties(cli.report_gmethod_seeds_check PROPERTIES FIXTURES_REQUIRED
+                       report_gmethod_seeds PASS_REGULAR_EXPRESSION "check_report: seeds ok")
+endif()

@@ -154,10 +154,15 @@ TEST(GMethodChecks, GroupSlopesCombinedByInverseVariance)
   EXPECT_NEAR(r.G_sd, std::sqrt(((5169 - 1793.0) * (5169 - 1793.0) + (100 - 1793.0) * (100 - 1793.0) +
                                  (110 - 1793.0) * (110 - 1793.0)) / 2.0),
               1e-9);
+  // Fully correlated groups: G_se = sum w se / sum w = (2000 w1 + 5 w2 + 5 w2) / (w1 + 2 w2).
+  EXPECT_NEAR(r.G_se, (2000 * w1 + 10 * w2) / (w1 + 2 * w2), 1e-12);
+  EXPECT_GT(r.G_se, 5.0); // never below the best group's se (independence would give 3.5)
   r.groups = {group(90, 3), group(96, 3)};
   combine_group_slopes(r);
   EXPECT_NEAR(r.G_mean, 93.0, 1e-12);
+  EXPECT_NEAR(r.G_se, 3.0, 1e-12);
   r.groups = {group(90, 0), group(96, 3)};
   combine_group_slopes(r);
   EXPECT_NEAR(r.G_mean, 93.0, 1e-12);
+  EXPECT_NEAR(r.G_se, 1.5, 1e-12); // plain mean: plain mean of the se's
 }

@@ -166,8 +166,10 @@ TEST(Report, EveryCellIsFilledOrSaysWhyNot)
   EXPECT_EQ(r.summary[2].n, 0);
   const auto md = to_markdown(r);
   EXPECT_NE(md.find("| C-8 |"), std::string::npos);
-  EXPECT_NE(md.find("| a method that throws | C-8 | not computed | failed: no mesh |"),
-            std::string::npos);
+  // The stability table: one row per method and flag, the cells it hit, their count.
+  EXPECT_NE(md.find("| a method that throws | not computed | C-1, C-8, C-12, C-35 | 4 | failed: no mesh |"),
+            std::string::npos)
+      << md;
   EXPECT_EQ(stability_rows(r).size(), 8u); // two methods not computed on four specimens
 }
 
@@ -486,9 +488,9 @@ TEST(ReportFigures, Fig8AxisIsNotSetByAFlaggedOutlier)
   EXPECT_NEAR(axis.outlier_above, 1.5 * 0.847, 1e-12);
   const auto f = kic_by_method_figure(r);
   ASSERT_TRUE(f.computed());
-  EXPECT_NE(f.csv.find("C-35,fem_curved,,5920000,,1,1,1,"), std::string::npos) << f.csv;
-  EXPECT_NE(f.csv.find("C-8,fem_curved,,847000,,1,0,0,"), std::string::npos) << f.csv;
-  EXPECT_NE(f.csv.find("C-35,cohesive,,794000,,1,1,0,"), std::string::npos) << f.csv; // in range
+  EXPECT_NE(f.csv.find("C-35,fem_curved,,5920000,,,1,1,1,"), std::string::npos) << f.csv;
+  EXPECT_NE(f.csv.find("C-8,fem_curved,,847000,,,1,0,0,"), std::string::npos) << f.csv;
+  EXPECT_NE(f.csv.find("C-35,cohesive,,794000,,,1,1,0,"), std::string::npos) << f.csv; // in range
   EXPECT_NE(f.csv.find("mean,fem_curved,,3383500,"), std::string::npos) << f.csv;
   EXPECT_NE(f.svg.find(">5.92</text>"), std::string::npos);
   EXPECT_NE(f.svg.find(">3.38 +- 3.59</text>"), std::string::npos);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <sstream>
 
@@ -72,4 +73,47 @@ TEST(Stats, PValuesOfTable3)
     ++checked;
   }
   EXPECT_EQ(checked, 2);
+}
+
+TEST(Stats, StudentTQuantilesOfTheTables)
+{
+  // Two-sided 95 % critical values (any t table): 12.7062 (1), 2.7764 (4), 2.2281 (10); normal
+  // 1.959964. dof 7.84: 2.314222 by Simpson integration of the t density (60 bisections).
+  EXPECT_NEAR(student_t_quantile(0.975, 1), 12.706205, 1e-5);
+  EXPECT_NEAR(student_t_quantile(0.975, 4), 2.776445, 1e-6);
+  EXPECT_NEAR(student_t_quantile(0.975, 10), 2.228139, 1e-6);
+  EXPECT_NEAR(student_t_quantile(0.975, std::numeric_limits<double>::infinity()), 1.959964, 1e-6);
+  EXPECT_NEAR(student_t_quantile(0.975, 7.84), 2.314222, 1e-6);
+  EXPECT_NEAR(student_t_quantile(0.025, 4), -2.776445, 1e-6);
+  EXPECT_NEAR(student_t_cdf(0, 3), 0.5, 1e-15);
+  EXPECT_THROW(student_t_quantile(1.0, 4), std::invalid_argument);
+}
+
+TEST(Stats, MeanIntervalMatchesHandComputation)
+{
+  // K_IC of five seeds [MPa m^0.5] and each run's regression uncertainty 0.02. By hand: mean
+  // 0.62, squared deviations 0.004 in all, sd = sqrt(0.004/4) = 0.0316228, u_seed = sd/sqrt(5)
+  // = 0.0141421, u_reg = sqrt(5 * 0.02^2)/5 = 0.00894427, u = sqrt(0.0002 + 0.00008) =
+  // 0.0167332, nu_eff = 4 (u/u_seed)^4 = 4 * 1.4^2 = 7.84, half-width 2.314222 u = 0.0387243.
+  const auto m = mean_interval({0.60, 0.64, 0.62, 0.58, 0.66}, {0.02, 0.02, 0.02, 0.02, 0.02});
+  EXPECT_EQ(m.n, 5);
+  EXPECT_NEAR(m.mean, 0.62, 1e-12);
+  EXPECT_NEAR(m.sd, 0.0316227766, 1e-9);
+  EXPECT_NEAR(m.u_seed, 0.0141421356, 1e-9);
+  EXPECT_NEAR(m.u_reg, 0.0089442719, 1e-9);
+  EXPECT_NEAR(m.u, 0.0167332005, 1e-9);
+  EXPECT_NEAR(m.dof, 7.84, 1e-9);
+  EXPECT_NEAR(m.half_width, 0.0387243, 1e-6);
+  EXPECT_NEAR(m.lo(), 0.62 - 0.0387243, 1e-6);
+  // Without regression uncertainty: the plain t interval, t_{0.975,4} sd/sqrt(n).
+  const auto t = mean_interval({0.60, 0.64, 0.62, 0.58, 0.66}, {0, 0, 0, 0, 0});
+  EXPECT_NEAR(t.dof, 4, 1e-12);
+  EXPECT_NEAR(t.half_width, 2.776445 * 0.0141421356, 1e-6);
+  // One run: the normal interval on its regression uncertainty.
+  const auto one = mean_interval({0.6}, {0.03});
+  EXPECT_TRUE(std::isinf(one.dof));
+  EXPECT_NEAR(one.half_width, 1.959964 * 0.03, 1e-6);
+  EXPECT_THROW(mean_interval({}, {}), std::invalid_argument);
+  EXPECT_THROW(mean_interval({1, 2}, {0.1}), std::invalid_argument);
+  EXPECT_THROW(mean_interval({1, 2}, {0.1, -0.1}), std::invalid_argument);
 }

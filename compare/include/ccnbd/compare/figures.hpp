@@ -54,8 +54,10 @@ Figure fem_convergence_figure(const std::string& csv_path);
 /// Speed-accuracy of the DEM resolution study (`ccnbd gmethod study`'s study_runs.csv, levels by
 /// summarize_study, or its study_levels.csv): K_IC mean +- SD per level against the mean wall
 /// time per run, the finest level's band; "not computed" for "", InputError naming the file for
-/// a file that is not such a table.
-Figure dem_resolution_figure(const std::string& csv_path);
+/// a file that is not such a table. A second panel draws K_IC against the mean particle radius
+/// with `reference_lines` (K_IC [Pa m^0.5], label: the SCB reference, the paper's G-method value).
+Figure dem_resolution_figure(const std::string&                                  csv_path,
+                             const std::vector<std::pair<double, std::string>>& reference_lines = {});
 
 /// A polyline on the crack plane (x_m, z_m columns), e.g. a critical front.
 struct Polyline

@@ -111,11 +111,17 @@ struct GMethodResult
   /// G over the groups [J/m^2]: the inverse-variance (1/se^2) weighted mean of the groups'
   /// slopes (the plain mean when a group fits exactly), their plain mean, and their plain spread
   double                       G_mean = 0, G_unweighted = 0, G_sd = 0;
+  /// Standard uncertainty of G_mean from the regressions. The groups' windows are nested about
+  /// the same peak, so their slopes are not independent; they are taken as fully correlated,
+  /// for which the weighted mean's standard error is the weighted mean of the groups' standard
+  /// errors, sum w_k se_k / sum w_k (the largest value any correlation between 0 and 1 gives).
+  double                       G_se = 0;
   std::vector<std::string>     warnings;             ///< where the method failed or is doubtful
 };
 
 /// Sets G_mean (inverse-variance weighted mean of the groups' slopes; the plain mean when a
-/// group's slope has no standard error), G_unweighted and G_sd (plain) from `r.groups`.
+/// group's slope has no standard error), G_unweighted, G_sd (plain) and G_se (fully
+/// correlated groups, the same weights) from `r.groups`.
 void combine_group_slopes(GMethodResult& r);
 
 /// Table 3: `n_groups` windows symmetric about the peak force, half-widths growing linearly from

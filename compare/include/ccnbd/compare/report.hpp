@@ -31,6 +31,7 @@ struct MethodResult
   std::string       reason;       ///< why not computed
   double            ystar = 0;    ///< Y* used or found (0: not applicable)
   double            kic   = 0;    ///< [Pa*m^0.5]
+  double            kic_half_width = 0; ///< half-width of the cell's 95 % interval, 0: none [Pa*m^0.5]
   std::vector<Flag> flags;        ///< stability notes (validity range, R^2, ...)
   double            wall_s = 0;   ///< wall time of this stage in this report run
   double            compute_wall_s = 0; ///< wall time of the computation when it ran (cached: then)
@@ -145,6 +146,11 @@ struct StabilityRow
   std::string method, specimen, flag, reason;
 };
 std::vector<StabilityRow> stability_rows(const Report& r);
+
+/// The report's answer to the paper's question in sentences, each computed from the cells and
+/// the summary (compare/src/findings.cpp): the CCNBD-SCB gap per method, whether the G-method
+/// narrows it, what curved fronts do to Y*, what drives the rest, and the choices it rests on.
+std::vector<std::string> report_findings(const Report& r);
 
 nlohmann::json to_json(const Report& r);
 std::string    to_markdown(const Report& r);

@@ -67,6 +67,7 @@ struct CalibrationOptions
   int                threads        = 1;
   double             stop_force_fraction = 0.9; ///< runs stop soon after the peak
   std::string        command_line;
+  std::string        material_out; ///< when converged, the material file (calibrated_material.hpp)
 };
 
 struct CalibrationIteration
@@ -106,7 +107,8 @@ CalibrationResponse evaluate(const CalibrationOptions& o,
                              const std::string&        dir);
 
 /// The calibration loop. Writes out_dir/calibration.csv and calibration.json after every
-/// iteration and, when converged, out_dir/calibrated_scene_strength.toml (and _modulus); throws
+/// iteration and, when converged, out_dir/calibrated_scene_strength.toml (and _modulus) and the
+/// material file `material_out` (if given); throws
 /// CalibrationError (after writing the logs) when it does not converge, InputError on bad
 /// options (no target, a target without its scene, tolerance out of range).
 CalibrationResult calibrate(const CalibrationOptions& o);
