@@ -66,6 +66,14 @@ void add_calibrate(CLI::App& dem, Common& common)
       ->check(CLI::PositiveNumber);
   cmd->add_option("--start-modulus", a->o.start.modulus, "initial modulus factor")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--start-ratio", a->o.start.ratio, "initial stiffness-ratio factor")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seeds",
+                  a->o.seeds,
+                  "packing seeds of the strength scene per iteration (its seed and the next "
+                  "ones): P_max is their mean")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   cmd->add_option("--stop-force-fraction", a->o.stop_force_fraction,
                   "runs stop below this fraction of the peak after it")
       ->check(CLI::Range(0.05, 0.99))

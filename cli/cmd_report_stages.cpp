@@ -376,11 +376,13 @@ compare::Method cohesive_stage(const CohesiveLevel& level)
   m.label  = "cohesive-crack model";
   m.source = "ccnbd cohesive --target-pmax (bilinear law, P2, opening control, 1/8 model, mesh "
              "h_front 3 mm, h_global 10 mm, 3 layers; docs/cohesive.md Sect. 8): G_c whose P_max "
-             "is the test's at the ASSUMED tensile strength sigma_t = " +
-             num(level.sigma_t_Pa / 1e6) +
-             " MPa (no sourced sigma_t of Dazhou sandstone; at 4 MPa the test's P_max is out of "
-             "reach of the model; K_IC,CZM falls as sigma_t rises, towards the LEFM value: C-8 "
-             "0.851 / 0.795 / 0.773 MPa m^0.5 at 6 / 8 / 10 MPa, docs/cohesive.md Sect. 9), "
+             "is the test's at the tensile strength sigma_t = " +
+             num(level.sigma_t_Pa / 1e6) + " MPa, " +
+             (level.sigma_t_assumed
+                  ? "ASSUMED (no sourced sigma_t of Dazhou sandstone)"
+                  : "the " + level.sigma_t_source) +
+             " (K_IC,CZM falls as sigma_t rises, towards the LEFM value: C-8 0.851 / 0.795 / "
+             "0.773 MPa m^0.5 at 6 / 8 / 10 MPa, docs/cohesive.md Sect. 9), "
              "K_IC = sqrt(G_c E/(1 - nu^2))" +
              (level.elastic_source.empty() ? "" : ", E and nu: " + level.elastic_source);
   if (!level.sets.empty())
@@ -402,7 +404,8 @@ compare::Method cohesive_stage(const CohesiveLevel& level)
     cp.set("fem.degree", "2", "ccnbd report");
     cp.set("cohesive.G_c", "160", "ccnbd report: start of the inverse iteration only");
     cp.set("control.mode", "opening", "ccnbd report");
-    cp.set("cohesive.sigma_t", std::to_string(level.sigma_t_Pa), "--cohesive-sigma-t-MPa");
+    cp.set("cohesive.sigma_t", std::to_string(level.sigma_t_Pa),
+           level.sigma_t_assumed ? "--cohesive-sigma-t-MPa" : level.sigma_t_source);
     if (level.E > 0)
       cp.set("material.E", std::to_string(level.E), level.elastic_source);
     if (level.nu > 0)
@@ -454,9 +457,10 @@ compare::Method cohesive_stage(const CohesiveLevel& level)
     artifact_if(r, "parameters", dir + "/parameters.toml");
     r.artifacts["run_dir"] = dir;
     r.details              = j;
-    r.flag("assumed sigma_t",
-           summary + ": sigma_t = " + num(j.value("sigma_t_Pa", level.sigma_t_Pa) / 1e6) +
-               " MPa is an assumption (no sourced tensile strength); K_IC,CZM depends on it");
+    if (level.sigma_t_assumed)
+      r.flag("assumed sigma_t",
+             summary + ": sigma_t = " + num(j.value("sigma_t_Pa", level.sigma_t_Pa) / 1e6) +
+                 " MPa is an assumption (no sourced tensile strength); K_IC,CZM depends on it");
     if (j.value("status", "") != "computed")
     {
       r.reason = "failed: " + j.value("message", std::string("(no message)"));

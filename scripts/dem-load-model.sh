@@ -10,14 +10,14 @@
 #          (platen.unbreakable_depth = 2e-3)
 # each with SEEDS packings (default 5: seeds 8..12), every run put through the G-method with the
 # calibrated material's own E and nu; then scripts/dem-load-model-summary.py writes the table.
-#   scripts/dem-load-model.sh [BUILD_DIR] [OUT_DIR] [SEEDS] [MODELS]
+#   [MATERIAL=FILE] scripts/dem-load-model.sh [BUILD_DIR] [OUT_DIR] [SEEDS] [MODELS]
 set -e
 cd "$(dirname "$0")/.."
 build=${1:-build}
 out=${2:-out/dem-load-model}
 seeds=${3:-5}
 models=${4:-"jaws flat soft seat"}
-mat=data/materials/dazhou-sandstone-calibrated-c8-coarse-jaws.toml
+mat=${MATERIAL:-data/materials/dazhou-sandstone-calibrated-c8-coarse-jaws.toml}
 E=$(sed -n 's/^reached_youngs_modulus = //p' $mat)
 nu=$(sed -n 's/^reached_poisson_ratio = //p' $mat)
 EGPa=$(python3 -c "print($E/1e9)")

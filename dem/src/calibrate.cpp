@@ -38,6 +38,7 @@ nlohmann::json to_json(const CalibrationIteration& it)
           {"modulus_factor", it.factors.modulus},
           {"stiffness_ratio_factor", it.factors.ratio},
           {"peak_force_N", it.response.peak_force},
+          {"peak_force_per_seed_N", it.response.peak_forces},
           {"youngs_modulus_Pa", it.response.youngs_modulus},
           {"poisson_ratio", it.response.poisson_ratio},
           {"youngs_modulus_source", it.response.modulus_source},
@@ -154,11 +155,21 @@ CalibrationResponse evaluate(const CalibrationOptions& o,
   ro.command_line = o.command_line;
   if (o.targets.peak_force > 0)
   {
-    const std::string scene = dir + "/strength/scene.toml";
-    write_file_atomic(scene, calibrated_scene_text(o.strength_scene, f, o.stop_force_fraction));
-    ro.out_dir   = dir + "/strength";
-    const auto s = run_scene(scene, ro);
-    r.peak_force = s.summary.at("peak_force_N").get<double>();
+    ParameterSet sp = scene_parameters();
+    sp.parse_file(o.strength_scene);
+    const long seed0 = sp.integer("scene.seed");
+    for (int k = 0; k < o.seeds; ++k)
+    {
+      // The scene's own seed in dir/strength (as with one seed), the others beside it.
+      const std::string run = dir + "/strength" + (k ? "-s" + std::to_string(seed0 + k) : "");
+      write_file_atomic(run + "/scene.toml",
+                        calibrated_scene_text(o.strength_scene, f, o.stop_force_fraction) +
+                            (k ? "\n[scene]\nseed = " + std::to_string(seed0 + k) + "\n" : ""));
+      ro.out_dir = run;
+      r.peak_forces.push_back(
+          run_scene(run + "/scene.toml", ro).summary.at("peak_force_N").get<double>());
+      r.peak_force += r.peak_forces.back() / o.seeds;
+    }
   }
   if (o.targets.youngs_modulus > 0 || o.targets.poisson_ratio > 0)
   {
@@ -202,6 +213,8 @@ CalibrationResult calibrate(const CalibrationOptions& o)
                      " (valid range (0, 0.5))");
   if (!(o.tolerance > 0 && o.tolerance < 1))
     throw InputError("calibration: tolerance " + num(o.tolerance) + " (valid range (0, 1))");
+  if (o.seeds < 1 || o.seeds > 1000)
+    throw InputError("calibration: seeds " + std::to_string(o.seeds) + " (valid range [1, 1000])");
   if (o.max_iterations < 1 || o.max_iterations > 100)
     throw InputError("calibration: max_iterations " + std::to_string(o.max_iterations) +
                      " (valid range [1, 100])");
@@ -217,6 +230,7 @@ CalibrationResult calibrate(const CalibrationOptions& o)
                          {"youngs_modulus_Pa", t.youngs_modulus},
                          {"poisson_ratio", t.poisson_ratio}};
   j["tolerance"]      = o.tolerance;
+  j["seeds"]          = o.seeds;
   j["max_iterations"] = o.max_iterations;
   auto write_logs     = [&]
   {

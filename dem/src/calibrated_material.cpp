@@ -70,7 +70,10 @@ ParameterSet file_parameters()
   }
   p.declare_real("calibration.tolerance", 0.02, Range::open(0, 1), "-", "relative tolerance");
   p.declare_integer("calibration.iterations", 1, Range::closed(1, 100), "iterations run");
-  p.declare_integer("calibration.seed_strength", -1, Range::closed(-1, 1e15), "packing seed");
+  p.declare_integer("calibration.seed_strength", -1, Range::closed(-1, 1e15),
+                    "packing seed of the strength scene (the first of seeds_strength)");
+  p.declare_integer("calibration.seeds_strength", 1, Range::closed(1, 1000),
+                    "seeds whose mean P_max was calibrated");
   p.declare_integer("calibration.seed_modulus", -1, Range::closed(-1, 1e15), "packing seed");
   return p;
 }
@@ -125,7 +128,8 @@ std::string calibrated_material_text(const CalibrationOptions& o, const Calibrat
      << "# below (its particle sizes, packing, load model and time step): `ccnbd report` refuses it\n"
      << "# for any other scene.\n#\n# command: " << o.command_line << "\n#\n# targets:";
   if (t.peak_force > 0)
-    os << " P_max " << num(t.peak_force) << " N (" << o.strength_scene << ")";
+    os << " P_max " << num(t.peak_force) << " N (" << o.strength_scene << ", mean of " << o.seeds
+       << " seed" << (o.seeds > 1 ? "s" : "") << ")";
   if (t.youngs_modulus > 0)
     os << ", E " << num(t.youngs_modulus / 1e9) << " GPa";
   if (t.poisson_ratio > 0)
@@ -157,7 +161,8 @@ std::string calibrated_material_text(const CalibrationOptions& o, const Calibrat
      << "reached_poisson_ratio = " << num(L.response.poisson_ratio) << "\n"
      << "error_poisson_ratio = " << num(L.error_poisson) << "\n"
      << "tolerance = " << num(o.tolerance) << "\n"
-     << "iterations = " << r.iterations.size() << "\n";
+     << "iterations = " << r.iterations.size() << "\n"
+     << "seeds_strength = " << o.seeds << "\n";
   for (const auto& [key, path] :
        {std::pair<const char*, std::string>{"seed_strength", o.strength_scene},
         {"seed_modulus", o.modulus_scene}})
@@ -228,6 +233,7 @@ CalibratedMaterial read_calibrated_material(const std::string& path)
   m.iterations            = static_cast<int>(p.integer("calibration.iterations"));
   m.seed_strength         = p.integer("calibration.seed_strength");
   m.seed_modulus          = p.integer("calibration.seed_modulus");
+  m.seeds_strength        = static_cast<int>(p.integer("calibration.seeds_strength"));
   return m;
 }
 

@@ -4,6 +4,7 @@
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/params.hpp"
 #include "ccnbd/dem/calibrate.hpp"
+#include "ccnbd/dem/calibrated_material.hpp"
 #include "ccnbd/dem/scene.hpp"
 
 #include <gtest/gtest.h>
@@ -115,20 +116,33 @@ TEST(DemCalibrate, RecoversKnownFactorsOnASyntheticCase)
   o.modulus_scene  = modulus_scene;
   o.threads        = 1;
   o.targets.peak_force = o.targets.youngs_modulus = 1; // both scenes are run
-  const CalibrationFactors  truth{1.3, 0.8, 1.0};
+  const CalibrationFactors  truth{1.3, 0.8, 1.6};
   const CalibrationResponse t = evaluate(o, truth, scratch("truth"));
   ASSERT_GT(t.peak_force, 0);
   ASSERT_GT(t.youngs_modulus, 0);
   std::cout << "truth: P_max " << t.peak_force << " N, E " << t.youngs_modulus << " Pa ("
             << t.modulus_source << "), " << t.wall_seconds << " s\n";
+  ASSERT_GT(t.poisson_ratio, 0);
   o.targets.peak_force     = t.peak_force;
   o.targets.youngs_modulus = t.youngs_modulus;
+  o.targets.poisson_ratio  = t.poisson_ratio;
   o.tolerance              = 0.02;
-  o.max_iterations         = 6;
+  o.max_iterations         = 8;
   o.out_dir                = scratch("run");
+  o.material_out           = o.out_dir + "/material.toml";
   const CalibrationResult r = calibrate(o);
   ASSERT_TRUE(r.converged);
-  EXPECT_LE(r.iterations.size(), 6u);
+  EXPECT_LE(r.iterations.size(), 8u);
+  // Every target reached within the tolerance, as the material file records.
+  const auto& last = r.iterations.back();
+  EXPECT_LE(std::fabs(last.error_peak_force), 0.02);
+  EXPECT_LE(std::fabs(last.error_modulus), 0.02);
+  EXPECT_LE(std::fabs(last.error_poisson), 0.02);
+  const auto m = read_calibrated_material(o.material_out);
+  EXPECT_NEAR(m.peak_force, last.response.peak_force, 1e-8 * last.response.peak_force); // 9 digits
+  EXPECT_NEAR(m.poisson_ratio, last.response.poisson_ratio, 1e-8);
+  EXPECT_EQ(m.iterations, static_cast<int>(r.iterations.size()));
+  EXPECT_NO_THROW(check_material_fits_scene(m, strength_scene));
   for (const auto& it : r.iterations)
     std::cout << "iteration " << it.iteration << ": strength " << it.factors.strength
               << ", modulus " << it.factors.modulus << " -> errors " << it.error_peak_force
@@ -136,6 +150,7 @@ TEST(DemCalibrate, RecoversKnownFactorsOnASyntheticCase)
   // The known factors come back (the responses are matched to 2 %; P ~ s and E ~ m).
   EXPECT_NEAR(r.factors.strength, truth.strength, 0.03 * truth.strength);
   EXPECT_NEAR(r.factors.modulus, truth.modulus, 0.03 * truth.modulus);
+  EXPECT_NEAR(r.factors.ratio, truth.ratio, 0.03 * truth.ratio);
   EXPECT_TRUE(fs::exists(o.out_dir + "/calibration.csv"));
   EXPECT_TRUE(fs::exists(o.out_dir + "/calibration.json"));
   EXPECT_TRUE(fs::exists(o.out_dir + "/calibrated_scene_strength.toml"));
@@ -145,8 +160,10 @@ TEST(DemCalibrate, RecoversKnownFactorsOnASyntheticCase)
   CalibrationOptions f = o;
   f.modulus_scene.clear();
   f.targets.youngs_modulus = 0;
+  f.targets.poisson_ratio  = 0;
   f.max_iterations         = 1;
   f.out_dir                = scratch("fail");
+  f.material_out           = f.out_dir + "/material.toml";
   try
   {
     calibrate(f);
@@ -159,6 +176,30 @@ TEST(DemCalibrate, RecoversKnownFactorsOnASyntheticCase)
   }
   EXPECT_TRUE(fs::exists(f.out_dir + "/calibration.csv"));
   EXPECT_FALSE(fs::exists(f.out_dir + "/calibrated_scene_strength.toml"));
+  EXPECT_FALSE(fs::exists(f.material_out));
   for (const auto& d : {o.out_dir, f.out_dir, scratch("truth")})
     fs::remove_all(d);
+}
+
+TEST(DemCalibrate, SeedsAverageThePeakForce)
+{
+  // With two seeds the response is the mean P_max of the scene's seed and the next; the first is
+  // the one-seed response.
+  CalibrationOptions o;
+  o.strength_scene     = strength_scene;
+  o.threads            = 1;
+  o.targets.peak_force = 1;
+  const auto one       = evaluate(o, {}, scratch("seeds1"));
+  o.seeds              = 2;
+  const auto two       = evaluate(o, {}, scratch("seeds2"));
+  ASSERT_EQ(one.peak_forces.size(), 1u);
+  ASSERT_EQ(two.peak_forces.size(), 2u);
+  EXPECT_EQ(two.peak_forces[0], one.peak_force);
+  EXPECT_NE(two.peak_forces[1], two.peak_forces[0]); // another packing
+  EXPECT_DOUBLE_EQ(two.peak_force, 0.5 * (two.peak_forces[0] + two.peak_forces[1]));
+  o.seeds = 0;
+  o.out_dir = scratch("seeds0");
+  EXPECT_THROW(calibrate(o), InputError);
+  for (const auto& d : {"seeds1", "seeds2", "seeds0"})
+    fs::remove_all(scratch(d));
 }

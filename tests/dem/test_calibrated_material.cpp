@@ -38,15 +38,16 @@ std::pair<CalibrationOptions, CalibrationResult> a_calibration()
   o.modulus_scene  = modulus_scene;
   o.targets        = {1000.0, 3.66e9, 0.28};
   o.tolerance      = 0.02;
+  o.seeds          = 3;
   o.command_line   = "ccnbd dem calibrate --strength-scene S --modulus-scene U";
   CalibrationResult r;
   CalibrationIteration a, b;
   a.iteration = 1;
-  a.response  = {800.0, 1.5e9, 0.16, "summary", 1.0};
+  a.response.peak_force = 800.0, a.response.youngs_modulus = 1.5e9, a.response.poisson_ratio = 0.16;
   a.error_peak_force = -0.2, a.error_modulus = 1.5 / 3.66 - 1, a.error_poisson = 0.16 / 0.28 - 1;
   b.iteration = 2;
   b.factors   = {1.25, 2.44, 1.8};
-  b.response  = {1005.0, 3.65e9, 0.279, "summary", 1.0};
+  b.response.peak_force = 1005.0, b.response.youngs_modulus = 3.65e9, b.response.poisson_ratio = 0.279;
   b.error_peak_force = 0.005, b.error_modulus = 3.65 / 3.66 - 1, b.error_poisson = 0.279 / 0.28 - 1;
   r.iterations = {a, b};
   r.converged  = true;
@@ -76,6 +77,7 @@ TEST(DemCalibratedMaterial, WrittenAndReadBack)
   EXPECT_NEAR(m.error_peak_force, 0.005, 1e-12);
   EXPECT_EQ(m.iterations, 2);
   EXPECT_EQ(m.seed_strength, q.integer("scene.seed"));
+  EXPECT_EQ(m.seeds_strength, 3);
   EXPECT_EQ(m.specimen, q.text("scene.specimen"));
   EXPECT_EQ(m.command, o.command_line);
   // The header holds the command and every iteration for a reader.

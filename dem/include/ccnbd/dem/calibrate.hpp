@@ -49,7 +49,8 @@ struct CalibrationTargets
 /// What the scenes give for one set of factors.
 struct CalibrationResponse
 {
-  double      peak_force     = 0;  ///< [N] (strength scene)
+  double      peak_force     = 0;  ///< [N] (strength scene; the mean over its seeds)
+  std::vector<double> peak_forces; ///< [N] each seed's, in seed order
   double      youngs_modulus = 0;  ///< [Pa] (modulus scene)
   double      poisson_ratio  = -1; ///< -1: the modulus run reports none
   std::string modulus_source;      ///< summary key or "force_displacement fit"
@@ -66,6 +67,9 @@ struct CalibrationOptions
   int                max_iterations = 8;    ///< runs of the scenes, the first included
   int                threads        = 1;
   double             stop_force_fraction = 0.9; ///< runs stop soon after the peak
+  /// Packing seeds of the strength scene per iteration (its own seed and the next ones): the
+  /// response is their mean P_max, the quantity a report over as many seeds averages.
+  int                seeds = 1;
   std::string        command_line;
   std::string        material_out; ///< when converged, the material file (calibrated_material.hpp)
 };

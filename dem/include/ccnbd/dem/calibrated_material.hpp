@@ -35,6 +35,7 @@ struct CalibratedMaterial
   double tolerance  = 0;
   int    iterations = 0;
   long   seed_strength = -1, seed_modulus = -1; ///< packing seeds of the calibration runs
+  int    seeds_strength = 1; ///< seeds (from seed_strength on) whose mean P_max was the response
   std::string command;
 
   /// The scene sections that give a scene this material ("[particle]", "[bond]"), appended to a

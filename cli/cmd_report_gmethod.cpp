@@ -1,0 +1,394 @@
+// The DEM G-method stage of `ccnbd report` (issues 4, 6 and 26; docs/report.md "The DEM
+// material and the seeds"): the material (calibrated or the scene's own), the runs of the
+// packing seeds, the G-method on each, the cell's mean K_IC with its 95 % interval, and the flags.
+#include "dem_resolution.hpp"
+#include "report_stages.hpp"
+
+#include "ccnbd/compare/gmethod_run.hpp"
+#include "ccnbd/compare/stats.hpp"
+#include "ccnbd/core/error.hpp"
+#include "ccnbd/core/log.hpp"
+#include "ccnbd/core/numbers.hpp"
+#include "ccnbd/core/output.hpp"
+#include "ccnbd/core/version.hpp"
+#include "ccnbd/dem/run.hpp"
+#include "ccnbd/dem/scene.hpp"
+#include "ccnbd/meshes/chevron_geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+namespace ccnbd::cli::report_stage
+{
+namespace
+{
+namespace fs = std::filesystem;
+
+// The checks of a DEM run's summary.json that the stability section reports (`tag` names the
+// seed when the cell has several).
+void dem_run_flags(compare::MethodResult& r,
+                   const nlohmann::json&  summary,
+                   const std::string&     path,
+                   const std::string&     tag)
+{
+  const double imb =
+      summary.value("energy", nlohmann::json::object()).value("imbalance_over_E_w_worst", 0.0);
+  if (imb > 0.02)
+    r.flag("energy imbalance",
+           tag + path + ": energy books close only to " + num(100 * imb) +
+               " % of the boundary work (> 2 %)");
+  const double dt  = summary.value("time_step_s", 0.0),
+               dtc = summary.value("critical_time_step_s", 0.0);
+  if (dt > 0 && dtc > 0 && dt > dtc)
+    r.flag("unstable DEM step",
+           tag + path + ": time step " + num(dt) + " s above the critical " + num(dtc) + " s");
+  const std::string stop = summary.value("stop_reason", std::string());
+  if (!stop.empty() && stop.find("post-peak") == std::string::npos)
+    r.flag("DEM stop", tag + path + ": the run stopped before the post-peak criterion: " + stop);
+  const long events = summary.value("ae", nlohmann::json::object()).value("events_up_to_peak", -1L);
+  if (events >= 0 && events < 50)
+    r.flag("too few AE events",
+           tag + path + ": " + std::to_string(events) + " AE events up to the peak (< 50)");
+}
+
+// The material's checks: an uncalibrated material always; a calibrated one when the seeds' mean
+// peak force misses the calibration target (the calibration's own specimen, 2 %) or the test's
+// peak force of another specimen by more than 10 % (a prediction of the calibrated model).
+void material_flags(compare::MethodResult& r,
+                    const DemMaterial&     mat,
+                    const Specimen&        s,
+                    double                 pmean,
+                    int                    n,
+                    const std::string&     path)
+{
+  const std::string mean = "the DEM peak force (mean of " + std::to_string(n) + " seed" +
+                           (n > 1 ? "s" : "") + ") " + num(pmean) + " N";
+  if (!mat.calibrated)
+  {
+    r.flag("uncalibrated material",
+           path + ": the scene's own micro-parameters, not calibrated to this rock: " + mean +
+               " against the test's " + num(s.Pmax) + " N");
+    return;
+  }
+  const auto& c       = *mat.calibrated;
+  const bool  own     = s.name == c.specimen;
+  const double limit  = own ? 0.02 : 0.10;
+  if (pmean > 0 && std::abs(pmean / s.Pmax - 1) > limit)
+    r.flag(own ? "calibration not reproduced" : "P_max off the test",
+           path + ": " + mean + " differs from the test's " + num(s.Pmax) + " N by " +
+               num(100 * (pmean / s.Pmax - 1)) + " % (> " + num(100 * limit) + " %" +
+               (own ? ", the calibration target" : ", a prediction of the calibrated material") +
+               ")");
+}
+
+// The G-method warning's kind, for the stability table's flag column.
+std::string gmethod_flag(const std::string& w)
+{
+  return w.find("R^2") != std::string::npos      ? "poor R^2"
+         : w.find("events") != std::string::npos ? "too few AE events"
+         : w.find("area") != std::string::npos   ? "fracture area"
+                                                 : "G-method";
+}
+
+// One DEM run of the G-method stage and the G-method on it.
+struct SeedRun
+{
+  long                   seed = -1;
+  std::string            dir, gdir, summary_path, scene_file;
+  nlohmann::json         summary;
+  compare::GMethodReport gm;
+  bool                   cached = false;
+  double                 kic = 0, kic_u = 0; ///< plane strain, and its regression uncertainty
+};
+
+// The DEM run of one seed (the scene with the specimen, the material and the seed swapped in),
+// reused from the cache when its inputs did not change, then the G-method on it.
+SeedRun run_seed(const Specimen&               s,
+                 const compare::MethodContext& ctx,
+                 const std::string&            scene_path,
+                 const std::string&            specimens_path,
+                 const DemMaterial&            mat,
+                 long                          seed,
+                 const std::string&            given_dir)
+{
+  SeedRun run;
+  run.seed = seed;
+  if (!given_dir.empty())
+  {
+    run.dir    = given_dir;
+    run.cached = true;
+    log::info("report: DEM run of " + s.name + " given: " + given_dir);
+  }
+  else
+  {
+    const std::string scene_text =
+        read_text_file(scene_path, "DEM scene") +
+        (mat.calibrated ? mat.calibrated->scene_overrides() : std::string()) +
+        "\n[scene]\nspecimen = " + s.name + "\nspecimens = " +
+        fs::absolute(specimens_path).string() + "\nseed = " + std::to_string(seed) + "\n";
+    const std::string key = fnv1a(scene_text + specimen_row(s) + version_string());
+    const std::string tag = s.name + "-s" + std::to_string(seed) + "-" + key;
+    run.dir               = ctx.cache_dir + "/dem-" + tag;
+    run.scene_file        = ctx.cache_dir + "/scene-" + tag + ".toml";
+    run.cached            = fs::exists(run.dir + "/summary.json");
+    if (!run.cached)
+    {
+      fs::create_directories(ctx.cache_dir);
+      write_file_atomic(run.scene_file, scene_text);
+      log::info("report: DEM run of " + s.name + ", seed " + std::to_string(seed) + " (" +
+                scene_path + ")");
+      dem::RunOptions o;
+      o.out_dir = run.dir;
+      o.threads = ctx.threads;
+      dem::run_scene(run.scene_file, o);
+    }
+    else
+      log::info("report: DEM run of " + s.name + ", seed " + std::to_string(seed) +
+                " reused from " + run.dir);
+  }
+  run.summary_path = run.dir + "/summary.json";
+  run.summary      = nlohmann::json::parse(read_text_file(run.summary_path, "DEM summary"));
+  run.seed         = run.summary.value("seed", seed);
+  const auto g     = meshes::ChevronGeometry::from_notch(s.R, s.B, s.a0(), s.a1());
+  compare::GMethodOptions go;
+  go.E              = mat.E;
+  go.nu             = mat.nu;
+  go.elastic_source = mat.elastic_source;
+  go.resolution     = resolution_of_run(run.dir);
+  run.gm            = compare::run_gmethod(
+      compare::read_ae_events(run.dir + "/ae_events.csv"),
+      compare::read_energy_samples(
+          run.dir + "/energy.csv", run.dir + "/force_displacement.csv", go.subtract_damping),
+      g,
+      go);
+  // The G-method's files of a given run go to the report's folder, never into that run.
+  run.gdir = given_dir.empty() ? run.dir + "/gmethod" : ctx.out_dir + "/gmethod-" + s.name;
+  compare::write_gmethod_outputs(run.gm, go, g, run.gdir, "ccnbd report");
+  // K = sqrt(G E'), so u_K / K = u_G / (2 G).
+  const double G = run.gm.regression.G_mean;
+  run.kic        = run.gm.kic_plane_strain;
+  run.kic_u      = G > 0 ? 0.5 * run.kic * run.gm.regression.G_se / G : 0.0;
+  return run;
+}
+
+} // namespace
+
+// The G-method's material: "none" keeps the scene's own micro-parameters, with the paper's UCS
+// E and nu for Eq. 3 (as the report did before calibration); a calibrated material must have
+// been calibrated on the scene (InputError naming both otherwise) and brings its own E and nu,
+// those its UCS run reached (the calibration's targets when they were targets).
+DemMaterial dem_material(const std::string&    file,
+                         const std::string&    scene,
+                         const ReferenceValue& E,
+                         const ReferenceValue& nu)
+{
+  DemMaterial m;
+  if (file == "none")
+  {
+    m.E              = E.value;
+    m.nu             = nu.value;
+    m.elastic_source = "the paper's UCS values, " + E.source;
+    return m;
+  }
+  if (!fs::exists(file))
+    throw InputError("--dem-material: " + file + " does not exist (give a file written by "
+                     "`ccnbd dem calibrate --material-out`, or 'none')");
+  m.file       = file;
+  m.calibrated = dem::read_calibrated_material(file);
+  dem::check_material_fits_scene(*m.calibrated, scene);
+  const auto& c = *m.calibrated;
+  if (!(c.youngs_modulus > 0) || !(c.poisson_ratio > 0 && c.poisson_ratio < 0.5))
+    throw InputError(file + ": the calibration's UCS run gave no E and nu (reached_youngs_modulus "
+                     "= " + num(c.youngs_modulus) + ", reached_poisson_ratio = " +
+                     num(c.poisson_ratio) + "): calibrate with a modulus scene");
+  m.E              = c.youngs_modulus;
+  m.nu             = c.poisson_ratio;
+  m.elastic_source = "the calibrated material's own UCS run (" + c.modulus_scene + "): E " +
+                     (c.target_youngs_modulus > 0 ? "calibrated to " + num(c.target_youngs_modulus / 1e9) + " GPa" : "not a target") +
+                     ", nu " + (c.target_poisson_ratio > 0 ? "calibrated to " + num(c.target_poisson_ratio) : "not a target");
+  return m;
+}
+
+// Issue 26, item 8: the cohesive model's tensile strength from the DEM material itself. The
+// Brazilian disc is the report's scene with the notch left out (shape = brazilian), so it has
+// the particle sizes, band, jaws and calibrated micro-parameters of the G-method's runs.
+BrazilianStrength dem_brazilian_strength(const std::string& scene_path,
+                                         const DemMaterial& mat,
+                                         const std::string& cache_dir,
+                                         int                threads)
+{
+  fs::path sp = dem::scene_parameters().text("scene.specimens");
+  {
+    ParameterSet p = dem::scene_parameters();
+    p.parse_file(scene_path);
+    sp = p.text("scene.specimens");
+    if (sp.is_relative())
+      sp = fs::absolute(fs::path(scene_path).parent_path() / sp).lexically_normal();
+  }
+  const std::string text = read_text_file(scene_path, "DEM scene") +
+                           (mat.calibrated ? mat.calibrated->scene_overrides() : std::string()) +
+                           "\n[scene]\nshape = brazilian\nspecimens = " + sp.string() +
+                           "\n[run]\nsnapshots = no\n";
+  const std::string key  = fnv1a(text + version_string());
+  BrazilianStrength b;
+  b.run_dir                = cache_dir + "/dem-brazilian-" + key;
+  const std::string scene  = cache_dir + "/scene-brazilian-" + key + ".toml";
+  if (!fs::exists(b.run_dir + "/summary.json"))
+  {
+    fs::create_directories(cache_dir);
+    write_file_atomic(scene, text);
+    log::info("report: DEM Brazilian test of the material (" + scene + ")");
+    dem::RunOptions o;
+    o.out_dir = b.run_dir;
+    o.threads = threads;
+    dem::run_scene(scene, o);
+  }
+  const auto sc = dem::read_scene(scene);
+  const auto j  = nlohmann::json::parse(read_text_file(b.run_dir + "/summary.json", "DEM summary"));
+  b.peak_force  = j.at("peak_force_N").get<double>();
+  b.seed        = j.value("seed", -1L);
+  b.D           = 2 * sc.R;
+  b.B           = sc.B;
+  b.sigma_t     = 2 * b.peak_force / (M_PI * b.D * b.B);
+  return b;
+}
+
+// The DEM G-method (issues 4, 6 and 26): `seeds` packings of the scene with the specimen and
+// the material swapped in, each run to post-peak and put through `ccnbd gmethod`; the cell is
+// the mean K_IC over the seeds with a 95 % interval that carries the seeds' scatter and each
+// run's regression uncertainty (compare::mean_interval). --dem-run NAME=DIR takes one existing
+// run instead (the interval then holds its regression alone). The figures and the critical front
+// of `fem_curved` come from the first seed, the scene's own.
+compare::Method dem_gmethod(const std::string&                 scene_path,
+                            const std::string&                 specimens_path,
+                            const DemMaterial&                 mat,
+                            int                                seeds,
+                            std::map<std::string, std::string> given_runs)
+{
+  compare::Method m;
+  m.key       = "g_method";
+  m.label     = "DEM G-method";
+  m.paper_key = "g_method";
+  long base_seed = 0; // the scene is read only when some specimen runs it (not all given)
+  if (fs::exists(scene_path))
+  {
+    ParameterSet sp = dem::scene_parameters();
+    sp.parse_file(scene_path);
+    base_seed = sp.integer("scene.seed");
+  }
+  m.source = "ccnbd dem run " + scene_path + " (specimen swapped in) with " +
+             (mat.calibrated ? "the calibrated material " + mat.file
+                             : std::string("the scene's own (uncalibrated) micro-parameters")) +
+             ", seeds " + std::to_string(base_seed) + "-" + std::to_string(base_seed + seeds - 1) +
+             ", then ccnbd gmethod with E = " + num(mat.E / 1e9) + " GPa, nu = " + num(mat.nu) +
+             " (" + mat.elastic_source + "); mean over the seeds, 95 % interval";
+  for (const auto& [name, dir] : given_runs)
+    m.source += "; " + name + ": the given run " + dir;
+  m.run = [=](const Specimen& s, const compare::MethodContext& ctx)
+  {
+    compare::MethodResult r;
+    std::vector<SeedRun>  runs;
+    const auto            given = given_runs.find(s.name);
+    const int             n     = given != given_runs.end() ? 1 : seeds;
+    for (int k = 0; k < n; ++k)
+      runs.push_back(run_seed(s, ctx, scene_path, specimens_path, mat, base_seed + k,
+                              given != given_runs.end() ? given->second : ""));
+    const SeedRun& first = runs.front();
+    r.cached             = std::all_of(runs.begin(), runs.end(), [](auto& x) { return x.cached; });
+    r.seed               = first.seed;
+    for (const auto& x : runs)
+      r.compute_wall_s += x.summary.value("wall_seconds", 0.0);
+    if (!first.scene_file.empty())
+      r.artifacts["scene"] = first.scene_file;
+    add_artifacts(r,
+                  first.dir,
+                  {{"parameters", "used_parameters.toml"},
+                   {"summary_json", "summary.json"},
+                   {"energy_csv", "energy.csv"},
+                   {"ae_events_csv", "ae_events.csv"},
+                   {"force_displacement_csv", "force_displacement.csv"}});
+    r.artifacts["run_dir"] = first.dir;
+    add_artifacts(r,
+                  first.gdir,
+                  {{"gmethod_json", "gmethod.json"},
+                   {"fronts_csv", "fronts.csv"},
+                   {"energy_area_csv", "energy_area.csv"},
+                   {"critical_front_csv", "critical_front.csv"}});
+    nlohmann::json      per_seed = nlohmann::json::array();
+    std::vector<double> kv, ku, pv;
+    for (const auto& x : runs)
+    {
+      const std::string tag = n > 1 ? "seed " + std::to_string(x.seed) + ": " : "";
+      for (const auto& w : x.gm.warnings)
+        r.flag(gmethod_flag(w), tag + x.gdir + "/gmethod.json: " + w);
+      dem_run_flags(r, x.summary, x.summary_path, tag);
+      const auto& reg = x.gm.regression;
+      per_seed.push_back(
+          {{"seed", x.seed},
+           {"run_dir", x.dir},
+           {"peak_force_N", x.summary.value("peak_force_N", 0.0)},
+           {"G_J_per_m2", reg.G_mean},
+           {"G_standard_uncertainty_J_per_m2", reg.G_se},
+           {"G_sd_over_groups_J_per_m2", reg.G_sd},
+           {"kic_plane_strain_Pa_sqrt_m", x.kic},
+           {"kic_regression_uncertainty_Pa_sqrt_m", x.kic_u},
+           {"regression_groups", reg.groups.size()},
+           {"ae_events_up_to_peak",
+            x.summary.value("ae", nlohmann::json::object()).value("events_up_to_peak", -1L)},
+           {"ae_fraction_near_platens_at_peak",
+            x.summary.value("ae", nlohmann::json::object())
+                .value("fraction_near_platens_at_peak", -1.0)},
+           {"wall_s", x.summary.value("wall_seconds", 0.0)},
+           {"cached", x.cached}});
+      pv.push_back(x.summary.value("peak_force_N", 0.0));
+      if (!reg.groups.empty())
+        kv.push_back(x.kic), ku.push_back(x.kic_u);
+    }
+    double pmean = 0;
+    for (double p : pv)
+      pmean += p / pv.size();
+    material_flags(r, mat, s, pmean, static_cast<int>(pv.size()), first.summary_path);
+    r.details = {{"run_dir", first.dir},
+                 {"figures_from_seed", first.seed},
+                 {"seeds", per_seed},
+                 {"dem_peak_force_mean_N", pmean},
+                 {"material", mat.calibrated ? mat.file : "the scene's own (uncalibrated)"},
+                 {"E_Pa", mat.E},
+                 {"nu", mat.nu},
+                 {"dem_summary", first.summary}};
+    if (kv.empty())
+    {
+      r.reason = "G-method regression impossible in every seed: " +
+                 (first.gm.warnings.empty() ? std::string("no groups")
+                                            : first.gm.warnings.front());
+      return r;
+    }
+    const auto iv             = compare::mean_interval(kv, ku);
+    r.computed                = true;
+    r.kic                     = iv.mean;
+    r.kic_half_width          = iv.half_width;
+    r.details["kic_interval"] = {{"n_seeds", iv.n},
+                                 {"level", iv.level},
+                                 {"lo_Pa_sqrt_m", iv.lo()},
+                                 {"hi_Pa_sqrt_m", iv.hi()},
+                                 {"half_width_Pa_sqrt_m", iv.half_width},
+                                 {"sd_over_seeds_Pa_sqrt_m", iv.sd},
+                                 {"u_seed_Pa_sqrt_m", iv.u_seed},
+                                 {"u_regression_Pa_sqrt_m", iv.u_reg},
+                                 {"u_Pa_sqrt_m", iv.u},
+                                 {"effective_dof", std::isinf(iv.dof) ? -1.0 : iv.dof},
+                                 {"rule", "mean of the seeds' plane-strain K_IC; u^2 = s^2/n + "
+                                          "sum u_i^2/n^2 (u_i: each run's regression, nested "
+                                          "groups fully correlated); t with Welch-Satterthwaite "
+                                          "degrees of freedom (compare/stats.hpp)"}};
+    if (static_cast<int>(kv.size()) < n)
+      r.flag("seed without regression", std::to_string(n - kv.size()) + " of " +
+                                            std::to_string(n) +
+                                            " seeds gave no G-method regression (per seed in "
+                                            "results.json); the mean is over the others");
+    return r;
+  };
+  return m;
+}
+} // namespace ccnbd::cli::report_stage
