@@ -27,7 +27,7 @@ report: build
 		$(if $(wildcard docs/gmethod-study-runs.csv),--dem-resolution docs/gmethod-study-runs.csv)
 	$(CCNBD) geometry --specimens data/dazhou-ccnbd.csv --json $(OUT)/geometry.json
 	$(CCNBD) kic --specimens data/dazhou-ccnbd.csv --json $(OUT)/kic.json
-	$(CCNBD) dem material --material data/materials/dazhou-sandstone-table2.toml --out $(OUT)/dem-material.toml
+	cp data/materials/dazhou-sandstone-calibrated-c8-coarse-jaws.toml $(OUT)/dem-material.toml
 	@if command -v python3 > /dev/null; then python3 tests/cli/check_report.py $(OUT); fi
 	@echo "report: results in $(OUT)/"
 

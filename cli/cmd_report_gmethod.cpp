@@ -83,12 +83,14 @@ void material_flags(compare::MethodResult& r,
 }
 
 // The G-method warning's kind, for the stability table's flag column.
+// (gmethod.cpp, gmethod_run.cpp): "the outline area fell ... as events arrived" is about the
+// area, not the count of events, so the count is matched by its own words.
 std::string gmethod_flag(const std::string& w)
 {
-  return w.find("R^2") != std::string::npos      ? "poor R^2"
-         : w.find("events") != std::string::npos ? "too few AE events"
-         : w.find("area") != std::string::npos   ? "fracture area"
-                                                 : "G-method";
+  return w.find("R^2") != std::string::npos                 ? "poor R^2"
+         : w.find("too few AE events") != std::string::npos ? "too few AE events"
+         : w.find("area") != std::string::npos              ? "fracture area"
+                                                            : "G-method";
 }
 
 // One DEM run of the G-method stage and the G-method on it.

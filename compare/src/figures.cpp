@@ -156,7 +156,7 @@ Figure energy_partition_figure(const Specimen& s, const MethodResult& dem)
   } books[] = {{"E_w_J", "boundary work E_w"},      {"E_c_J", "contact strain E_c"},
                {"E_b_J", "bond strain E_b"},        {"E_k_J", "kinetic E_k"},
                {"E_f_J", "friction E_f"},           {"E_d_J", "damping E_d"},
-               {"E_s_J", "Eq. 8 residual E_s + E_d"}};
+               {"E_s_J", "E_s + E_d (Eq. 8)"}};
   const double dmax = *std::max_element(d.begin(), d.end());
   // AE: the cumulative count of events against the displacement (a rate's last bins, where the
   // crack runs through, hold ~50 000 events/mm and flatten everything before the peak).
@@ -195,11 +195,11 @@ Figure energy_partition_figure(const Specimen& s, const MethodResult& dem)
     for (std::size_t i = 0; i < res.size(); ++i)
       colv.back().push_back(res[i] - damp[i]);
     cols.push_back("E_s_fracture_J");
-    pe.series.push_back(series("fracture E_s (residual less E_d; Fig. 7)", d, colv.back(), 1e3, 1.0));
+    pe.series.push_back(series("fracture E_s", d, colv.back(), 1e3, 1.0));
   }
   pa.title  = s.name + ": acoustic emission (" + std::to_string(ad.size()) + " events)";
   pa.ylabel = "cumulative AE events";
-  pa.series.push_back(series("AE events (broken bonds)", bx, bcum, 1e3, 1.0));
+  pa.series.push_back(series("AE (broken bonds)", bx, bcum, 1e3, 1.0));
   pa.series.back().color = "#555555";
   pa.ymin = 0;
   pf.title  = s.name + ": loading force";
@@ -325,7 +325,7 @@ Figure energy_area_figure(const Specimen& s, const MethodResult& dem)
   svg::Plot  p;
   p.title  = s.name + ": accumulated fracture energy against fracture area";
   p.xlabel = "fracture area A [mm^2]";
-  p.ylabel = "fracture energy E_s [J] (Eq. 8 residual less the damping work E_d)";
+  p.ylabel = "fracture energy E_s [J] (less E_d)";
   p.width  = 900;
   p.series.push_back(series("DEM samples", A, E, 1e6, 1.0, svg::Series::Style::points));
   // Every regression group's fit (thin), then the G the method uses (bold): the weighted mean
@@ -334,7 +334,7 @@ Figure energy_area_figure(const Specimen& s, const MethodResult& dem)
   const double          G_used   = j.value("G_J_per_m2", nan_v);
   const auto            groups   = j.value("groups", nlohmann::json::array());
   const nlohmann::json* widest   = nullptr;
-  std::string           fit_text = "no regression group";
+  std::string           fit_text = "no regression group", slopes;
   for (const auto& g : groups)
   {
     if (!widest || g.value("n", 0) > widest->value("n", 0))
@@ -346,11 +346,9 @@ Figure energy_area_figure(const Specimen& s, const MethodResult& dem)
     l.x     = {1e6 * A[i0], 1e6 * A[i1]};
     l.y     = {c + G * A[i0], c + G * A[i1]};
     l.color = "#9ecae1";
-    l.label = &g == &groups.front() ? "each group's fit (" + std::to_string(groups.size()) +
-                                          " groups, slopes " +
-                                          fmt(groups.front().value("G_J_per_m2", 0.0), 0) + "..." +
-                                          fmt(groups.back().value("G_J_per_m2", 0.0), 0) + " J/m^2)"
+    l.label = &g == &groups.front() ? "fits of the " + std::to_string(groups.size()) + " groups"
                                     : "";
+    slopes += (slopes.empty() ? "" : ", ") + fmt(G, 1);
     p.series.push_back(l);
   }
   if (widest && std::isfinite(G_used))
@@ -405,8 +403,9 @@ Figure energy_area_figure(const Specimen& s, const MethodResult& dem)
       svg::to_svg(p),
       csv.str(),
       "Accumulated fracture energy E_s against the fracture area A in the DEM test of " + s.name +
-          " (E_s less the damping work); thin: each regression group's fit around the peak; "
-          "bold: the G the method uses, " + fit_text + " (Eqs. 2-3; paper's Fig. 7). From " +
+          " (E_s: the Eq. 8 residual less the damping work E_d); thin: each regression group's "
+          "fit around the peak (slopes " + slopes + " J/m^2); bold: the G the method uses, " +
+          fit_text + " (Eqs. 2-3; paper's Fig. 7). From " +
           path + ".");
 }
 

@@ -193,12 +193,13 @@ Figure front_K_figure(const Report& r)
         // Colour by specimen, line style by method, a short name for people in the legend.
         svg::Series ser;
         const auto  si = static_cast<std::size_t>(&s - r.set.specimens.data());
-        const std::string who = m.key == "fem_stca"     ? "straight front (STCA)"
+        const std::string who = m.key == "fem_stca"     ? "STCA"
                                 : m.key == "fem_curved" ? "DEM front"
-                                : m.key == "fem_isok"   ? "iso-K front"
-                                : m.key == "cohesive"   ? "cohesive front"
-                                                        : m.label;
-        ser.label  = s.name + ", " + who + (front.empty() ? "" : " " + front);
+                                : m.key == "fem_isok"   ? "iso-K"
+                                : m.key == "cohesive"   ? "cohesive"
+                                                        : m.key;
+        // The legend has room for ~18 characters: the front's own name goes to the CSV only.
+        ser.label  = s.name + " " + who + (fronts.size() > 1 ? " " + std::to_string(&front - fronts.data() + 1) : "");
         ser.color  = svg::palette_color(si);
         ser.dashed = m.key != "fem_stca";
         ser.style  = m.key == "fem_isok" ? svg::Series::Style::line_points : svg::Series::Style::line;
@@ -257,10 +258,10 @@ std::vector<Figure> report_figures(const Report& r, const FigureInputs& in)
   // The study is of C-8: its reference lines are the SCB value and the paper's C-8 G-method K_IC.
   std::vector<std::pair<double, std::string>> refs;
   if (r.reference_kic > 0)
-    refs.push_back({r.reference_kic, "SCB reference"});
+    refs.push_back({r.reference_kic, "SCB"});
   for (const auto& s : r.set.specimens)
     if (const auto it = s.kic_published.find("g_method"); s.name == "C-8" && it != s.kic_published.end())
-      refs.push_back({it->second, "paper's G-method, C-8"});
+      refs.push_back({it->second, "paper G, C-8"});
   f.push_back(dem_resolution_figure(in.dem_resolution_csv, refs));
   return f;
 }
