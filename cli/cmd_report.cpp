@@ -155,8 +155,7 @@ void add_report(CLI::App& app, Common& common)
   struct Options
   {
     std::string              specimens, out = "out/report", reference, isrm_validity;
-    std::string              dem_scene    = "data/scenes/ccnbd-c8-coarse-jaws.toml";
-    std::string              dem_material = "data/materials/dazhou-sandstone-calibrated-c8-coarse-jaws.toml";
+    std::string              dem_scene, dem_material; ///< "": next to the specimen file
     int                      dem_seeds    = 5;
     std::vector<std::string> methods   = {
           "isrm", "wang2013", "fem_stca", "g_method", "fem_curved", "fem_isok", "cohesive"};
@@ -193,15 +192,16 @@ void add_report(CLI::App& app, Common& common)
       ->check(CLI::ExistingFile);
   cmd->add_option("--dem-scene",
                   opt->dem_scene,
-                  "DEM scene for the G-method (the specimen is swapped in per row)")
-      ->capture_default_str()
+                  "DEM scene for the G-method (the specimen is swapped in per row); default: "
+                  "scenes/ccnbd-c8-coarse-jaws.toml next to the specimen file")
       ->check(CLI::ExistingFile);
   cmd->add_option("--dem-material",
                   opt->dem_material,
                   "calibrated DEM material (`ccnbd dem calibrate --material-out`), refused unless "
                   "it was calibrated on --dem-scene; 'none': the scene's own micro-parameters "
-                  "(uncalibrated, flagged)")
-      ->capture_default_str();
+                  "(uncalibrated, flagged); default: "
+                  "materials/dazhou-sandstone-calibrated-c8-coarse-jaws.toml next to the "
+                  "specimen file");
   cmd->add_option("--dem-seeds",
                   opt->dem_seeds,
                   "packing seeds of the G-method per specimen (the scene's seed and the next "
@@ -317,15 +317,25 @@ void add_report(CLI::App& app, Common& common)
                 : opt->isrm_validity;
         if (!opt->isrm_validity.empty() || fs::exists(validity_path))
           validity["isrm"] = compare::read_validity_range(validity_path);
-        // The DEM scene and material are read (and checked) only when a G-method run is due.
-        const bool needs_dem =
-            std::find(opt->methods.begin(), opt->methods.end(), "g_method") !=
-                opt->methods.end() &&
-            dem_runs.size() < set.specimens.size();
-        if (needs_dem && !fs::exists(opt->dem_scene))
-          throw InputError("--dem-scene: " + opt->dem_scene + " does not exist");
-        if (!needs_dem)
+        opt->cohesive.sigma_t_Pa = 1e6 * (opt->sigma_t_MPa > 0 ? opt->sigma_t_MPa : 8.0);
+        report_stage::check_levels(opt->curved_sets, opt->isok, opt->cohesive); // bad --*-set: error, nothing written
+        // The DEM scene and material: by default next to the specimen file (data/scenes/,
+        // data/materials/), read and checked only when a DEM run is due: a G-method run, or the
+        // Brazilian test that gives the cohesive model its sigma_t (none is assumed).
+        const auto selected = [&](const char* key)
+        { return std::find(opt->methods.begin(), opt->methods.end(), key) != opt->methods.end(); };
+        const fs::path data_dir = fs::path(opt->specimens).parent_path();
+        if (opt->dem_scene.empty())
+          opt->dem_scene = (data_dir / "scenes" / "ccnbd-c8-coarse-jaws.toml").string();
+        if (opt->dem_material.empty())
+          opt->dem_material =
+              (data_dir / "materials" / "dazhou-sandstone-calibrated-c8-coarse-jaws.toml").string();
+        const bool g_runs     = selected("g_method") && dem_runs.size() < set.specimens.size();
+        const bool brazilian  = selected("cohesive") && !(opt->sigma_t_MPa > 0);
+        if (!g_runs && !brazilian)
           opt->dem_material = "none"; // given runs: their own material, the paper's E and nu
+        if ((g_runs || (brazilian && opt->dem_material != "none")) && !fs::exists(opt->dem_scene))
+          throw InputError("--dem-scene: " + opt->dem_scene + " does not exist");
         std::vector<compare::Method> all = compare::file_ystar_methods(set, validity);
         all.push_back(fem_stca(fem_runs));
         const DemMaterial material =
@@ -334,8 +344,6 @@ void add_report(CLI::App& app, Common& common)
             dem_gmethod(opt->dem_scene, opt->specimens, material, opt->dem_seeds, dem_runs));
         // Plug points (docs/report.md): replace a pending method by its run function.
         all.push_back(report_stage::fem_curved_stage(opt->curved_sets));
-        opt->cohesive.sigma_t_Pa = 1e6 * (opt->sigma_t_MPa > 0 ? opt->sigma_t_MPa : 8.0);
-        report_stage::check_levels(opt->curved_sets, opt->isok, opt->cohesive); // bad --*-set: error, nothing written
         all.push_back(report_stage::fem_isok_stage(opt->isok));
         opt->cohesive.E              = E_ref->second.value;
         opt->cohesive.nu             = nu_ref->second.value;
@@ -368,6 +376,13 @@ void add_report(CLI::App& app, Common& common)
                                                               ctx.cache_dir, opt->threads);
           opt->cohesive.sigma_t_Pa      = b.sigma_t;
           opt->cohesive.sigma_t_assumed = false;
+          opt->cohesive.sigma_t_run     = {{"run_dir", b.run_dir},
+                                           {"seed", b.seed},
+                                           {"peak_force_N", b.peak_force},
+                                           {"D_m", b.D},
+                                           {"B_m", b.B},
+                                           {"sigma_t_Pa", b.sigma_t},
+                                           {"rule", "2 P_max / (pi D B), ISRM 1978"}};
           opt->cohesive.sigma_t_source =
               "Brazilian strength 2 P/(pi D B) of the calibrated DEM material " + material.file +
               " (its scene " + opt->dem_scene + " without the notch, D = " + num(1e3 * b.D) +

@@ -457,6 +457,8 @@ compare::Method cohesive_stage(const CohesiveLevel& level)
     artifact_if(r, "parameters", dir + "/parameters.toml");
     r.artifacts["run_dir"] = dir;
     r.details              = j;
+    if (!level.sigma_t_run.is_null())
+      r.details["sigma_t_from_dem"] = level.sigma_t_run;
     if (level.sigma_t_assumed)
       r.flag("assumed sigma_t",
              summary + ": sigma_t = " + num(j.value("sigma_t_Pa", level.sigma_t_Pa) / 1e6) +

@@ -77,6 +77,7 @@ struct CohesiveLevel
   double                   sigma_t_Pa = 8e6;
   bool                     sigma_t_assumed = true; ///< false: measured (sigma_t_source says how)
   std::string              sigma_t_source;
+  nlohmann::json           sigma_t_run; ///< the DEM Brazilian run behind a measured sigma_t
   double                   E = 0, nu = 0; ///< 0: the cohesive parameters' defaults
   std::string              elastic_source;
   std::vector<std::string> sets;

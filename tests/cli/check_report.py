@@ -10,6 +10,7 @@ K_IC is their mean, its 95 % interval is there and positive (and in the table), 
 data file holds the G the method used (gmethod.json of the figures' seed)."""
 import csv
 import json
+import math
 import os
 import sys
 from html.parser import HTMLParser
@@ -187,7 +188,40 @@ def seeds(n, d):
     return 0
 
 
+def sigma_t_from_dem(d):
+    """The cohesive cells' sigma_t is the DEM Brazilian strength 2 P/(pi D B) of the run the
+    method names, and no cell is flagged 'assumed sigma_t'."""
+    with open(os.path.join(d, "results.json"), encoding="utf-8") as f:
+        res = json.load(f)
+    src = next(m["source"] for m in res["methods"] if m["key"] == "cohesive")
+    fail = []
+    if "Brazilian strength" not in src:
+        fail.append("cohesive source names no Brazilian strength: " + src)
+    run = res["specimens"][0]["methods"]["cohesive"]["details"]["sigma_t_from_dem"]["run_dir"]
+    if run not in src:
+        fail.append("cohesive source does not name the Brazilian run " + run)
+    with open(os.path.join(run, "summary.json"), encoding="utf-8") as f:
+        p = json.load(f)["peak_force_N"]
+    for s in res["specimens"]:
+        c = s["methods"]["cohesive"]
+        # The Brazilian disc is the scene's specimen (C-8 here): D = 2 R, B of its row.
+        want = 2 * p / (math.pi * 2 * s["R_m"] * s["B_m"])
+        got = c.get("details", {}).get("sigma_t_Pa")
+        if got is None or abs(got - want) > 1e-6 * want:
+            fail.append("%s: sigma_t %r, Brazilian 2P/(pi D B) = %r" % (s["specimen"], got, want))
+        if any(x["flag"] == "assumed sigma_t" for x in c["flags"]):
+            fail.append("%s: flagged 'assumed sigma_t'" % s["specimen"])
+    for x in fail:
+        print("check_report: " + x)
+    if fail:
+        return 1
+    print("check_report: sigma_t ok, %.4g MPa from %s" % (want / 1e6, run))
+    return 0
+
+
 if __name__ == "__main__":
+    if sys.argv[1] == "--sigma-t-from-dem":
+        sys.exit(sigma_t_from_dem(sys.argv[2]))
     if sys.argv[1] == "--seeds":
         sys.exit(seeds(int(sys.argv[2]), sys.argv[3]))
     if sys.argv[1] == "--same":

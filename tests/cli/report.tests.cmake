@@ -3,7 +3,10 @@
 # level (about 15 s), checked by check_report.py (HTML parses, cells filled, results.json =
 # tables); bad input writes nothing.
 set(report_fx ${PROJECT_SOURCE_DIR}/tests/compare/data/report-fixture)
-set(report_runs --fem-run C-8=${report_fx}/ystar-C-8 --dem-run C-8=${report_fx}/dem-C-8)
+# The fixture's runs are given; its cohesive stage keeps the assumed sigma_t (--dem-material none:
+# no Brazilian DEM run; the fixture has no scenes/ or materials/ folder next to its specimen file).
+set(report_runs --fem-run C-8=${report_fx}/ystar-C-8 --dem-run C-8=${report_fx}/dem-C-8
+                --dem-material none)
 
 # The FEM stages on the fixture run for real, at a coarse level: fem_curved at h_front 1.2 mm;
 # iso-K at one area, 2 solves, h_front 1.2 mm; the cohesive inverse problem on a 3 mm P1 mesh
@@ -87,7 +90,7 @@ endif()
 ccnbd_cli_test(report_bad_isok_set RC 2 OUT "--isok-set.*isok.nodes"
                NOFILE ${work}/report_bad_isok_set/out
                CMD report --specimens ${report_fx}/c8.csv --reference ${data}/reference-kic.csv
-                   --isok-set isok.nodes=1 --out ${work}/report_bad_isok_set/out)
+                   --isok-set isok.nodes=1 --dem-material none --out ${work}/report_bad_isok_set/out)
 
 # The G-method stage over packing seeds: two seeds of the coarsest C-8 scene (1.9 mm particles,
 # about 10 s a run) with the scene's own micro-parameters; each cell is the seeds' mean with its
@@ -105,4 +108,35 @@ if(CCNBD_PYTHON3)
                    ${work}/report_gmethod_seeds/out)
   set_tests_properties(cli.report_gmethod_seeds_check PROPERTIES FIXTURES_REQUIRED
                        report_gmethod_seeds PASS_REGULAR_EXPRESSION "check_report: seeds ok")
+endif()
+
+# The cohesive model's sigma_t from the DEM material (issue 26): a material calibrated in one
+# iteration on the coarsest C-8 scene (targets its own Table 2 responses to 5 %: P_max 5039.5 N,
+# E 1.401 GPa and nu 0.166 of the synthetic UCS cylinder), then the report's cohesive stage: one
+# Brazilian DEM run of that scene without its notch gives sigma_t, named in the method's source,
+# and the cell carries no "assumed sigma_t" flag (check_report.py --sigma-t-from-dem).
+ccnbd_cli_test(report_sigma_t_material RC 0 OUT "converged in 1 iterations"
+               FILE ${work}/report_sigma_t_material/material.toml
+               CMD dem calibrate --strength-scene ${data}/scenes/ccnbd-c8-level0.toml
+                   --target-pmax 5100 --modulus-scene ${data}/scenes/ucs-synthetic.toml
+                   --target-E 1.40 --target-nu 0.166 --tolerance 0.05 --max-iterations 2
+                   --threads 2 --out ${work}/report_sigma_t_material/cal
+                   --material-out ${work}/report_sigma_t_material/material.toml)
+ccnbd_cli_test(report_sigma_t_from_dem RC 0
+               OUT "DEM Brazilian test of the material.*stage 1/1: cohesive on C-8.*wrote"
+               CMD report --specimens ${report_fx}/c8.csv --reference ${data}/reference-kic.csv
+                   --methods cohesive --dem-scene ${data}/scenes/ccnbd-c8-level0.toml
+                   --dem-material ${work}/report_sigma_t_material/material.toml
+                   --cohesive-set mesh.h_front=3e-3 --cohesive-set mesh.h_global=10e-3
+                   --cohesive-set mesh.refine_layers=3 --cohesive-set inverse.max_evaluations=2
+                   --jobs 1 --threads 2 --no-png --out ${work}/report_sigma_t_from_dem/out)
+set_tests_properties(cli.report_sigma_t_material PROPERTIES FIXTURES_SETUP report_sigma_t_material)
+set_tests_properties(cli.report_sigma_t_from_dem PROPERTIES FIXTURES_REQUIRED report_sigma_t_material
+                     FIXTURES_SETUP report_sigma_t_from_dem)
+if(CCNBD_PYTHON3)
+  add_test(NAME cli.report_sigma_t_from_dem_check
+           COMMAND ${CCNBD_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_report.py --sigma-t-from-dem
+                   ${work}/report_sigma_t_from_dem/out)
+  set_tests_properties(cli.report_sigma_t_from_dem_check PROPERTIES FIXTURES_REQUIRED
+                       report_sigma_t_from_dem PASS_REGULAR_EXPRESSION "check_report: sigma_t ok")
 endif()
