@@ -2,7 +2,7 @@
 """Summary of scripts/dem-load-model.sh (issue 26): per load model, the mean over the seeds of
 the DEM peak force, the G-method's G and plane-strain K_IC, the AE events up to the peak and the
 share of them within 4 r_max of a platen (crushing), each with its SD and two-sided 95 % t
-interval (t of check-multires.py). Writes OUT/load-model-runs.csv (one row per run) and
+interval (t of check-multires.py), and the paired differences of every model from the first. Writes OUT/load-model-runs.csv (one row per run) and
 OUT/load-model.csv (one row per model), and prints the table in Markdown.
 Usage: scripts/dem-load-model-summary.py OUT MODEL...
 """
@@ -76,6 +76,18 @@ def main(argv):
     for line in table:
         print("| " + " | ".join(line) + " |")
     print("\n(mean +- half-width of the 95 % t interval over the seeds, SD in brackets)")
+    # Paired against the first model: the same seeds are the same packings, so the differences
+    # seed by seed carry none of the packing scatter.
+    base = {r["seed"]: r for r in rows if r["model"] == models[0]}
+    print("\n| model - %s | pairs | P_max [N] | K_IC [MPa m^0.5] | near platens |" % models[0])
+    print("|---|---|---|---|---|")
+    for model in models[1:]:
+        rs = [r for r in rows if r["model"] == model and r["seed"] in base]
+        cells = []
+        for key, digits in (("peak_force_N", 1), ("kic_MPa_sqrt_m", 3), ("near_platens", 3)):
+            m, sd, half = mean_sd_half([r[key] - base[r["seed"]][key] for r in rs])
+            cells.append("%+.*f +- %.*f" % (digits, m, digits, half))
+        print("| %s | %d | %s |" % (model, len(rs), " | ".join(cells)))
     return 0
 
 
