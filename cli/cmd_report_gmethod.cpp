@@ -102,6 +102,7 @@ struct SeedRun
   compare::GMethodReport gm;
   bool                   cached = false;
   double                 kic = 0, kic_u = 0; ///< plane strain, and its regression uncertainty
+  double                 kic_other_damping = 0, G_other_damping = 0; ///< the other E_d choice
 };
 
 // The DEM run of one seed (the scene with the specimen, the material and the seed swapped in),
@@ -158,12 +159,20 @@ SeedRun run_seed(const Specimen&               s,
   go.nu             = mat.nu;
   go.elastic_source = mat.elastic_source;
   go.resolution     = resolution_of_run(run.dir);
-  run.gm            = compare::run_gmethod(
-      compare::read_ae_events(run.dir + "/ae_events.csv"),
-      compare::read_energy_samples(
-          run.dir + "/energy.csv", run.dir + "/force_displacement.csv", go.subtract_damping),
-      g,
-      go);
+  const auto events = compare::read_ae_events(run.dir + "/ae_events.csv");
+  const auto energy = [&](bool subtract_damping) {
+    return compare::read_energy_samples(
+        run.dir + "/energy.csv", run.dir + "/force_displacement.csv", subtract_damping);
+  };
+  run.gm = compare::run_gmethod(events, energy(go.subtract_damping), g, go);
+  // The modelling choice the G-method's K_IC depends on most: whether the work of the DEM's
+  // numerical damping counts as fracture energy (the paper's Eq. 8 has no damping term). The
+  // cell uses E_s without it; the other choice is kept beside it (docs/gmethod.md).
+  compare::GMethodOptions other = go;
+  other.subtract_damping        = !go.subtract_damping;
+  const auto alt                = compare::run_gmethod(events, energy(other.subtract_damping), g, other);
+  run.kic_other_damping         = alt.kic_plane_strain;
+  run.G_other_damping           = alt.regression.G_mean;
   // The G-method's files of a given run go to the report's folder, never into that run.
   run.gdir = given_dir.empty() ? run.dir + "/gmethod" : ctx.out_dir + "/gmethod-" + s.name;
   compare::write_gmethod_outputs(run.gm, go, g, run.gdir, "ccnbd report");
@@ -272,19 +281,50 @@ compare::Method dem_gmethod(const std::string&                 scene_path,
   m.key       = "g_method";
   m.label     = "DEM G-method";
   m.paper_key = "g_method";
-  long base_seed = 0; // the scene is read only when some specimen runs it (not all given)
+  long        base_seed = 0; // the scene is read only when some specimen runs it (not all given)
+  std::string load_model;
   if (fs::exists(scene_path))
   {
     ParameterSet sp = dem::scene_parameters();
     sp.parse_file(scene_path);
-    base_seed = sp.integer("scene.seed");
+    base_seed       = sp.integer("scene.seed");
+    const double jr = sp.real("platen.jaw_radius_ratio"), fw = sp.real("platen.flat_width");
+    load_model      = jr > 1 ? "curved jaws of " + num(jr) +
+                                   " R (not the ISRM method's flat platens; chosen by "
+                                   "measurement, docs/dem-calibration.md \"The load model\")"
+                    : fw > 0 ? "rigid flat walls on loading flats " + num(1e3 * fw) + " mm wide"
+                             : "rigid flat walls on the round disc";
   }
-  m.source = "ccnbd dem run " + scene_path + " (specimen swapped in) with " +
-             (mat.calibrated ? "the calibrated material " + mat.file
-                             : std::string("the scene's own (uncalibrated) micro-parameters")) +
+  std::string material = "the scene's own (uncalibrated) micro-parameters";
+  if (mat.calibrated)
+  {
+    const auto& c = *mat.calibrated;
+    const auto  target = [](const char* what, double t, double v, double e, const char* unit,
+                           double scale)
+    {
+      return t > 0 ? std::string(what) + " " + num(t / scale) + unit + " reached " +
+                         num(v / scale) + unit + " (" + num(100 * e) + " %)"
+                   : std::string(what) + " not a target";
+    };
+    material = "the calibrated material " + mat.file + " (" +
+               target("P_max of ", c.target_peak_force, c.peak_force, c.error_peak_force, " N",
+                      1) +
+               " for " + c.specimen + ", the mean of " + std::to_string(c.seeds_strength) +
+               " seed" + (c.seeds_strength > 1 ? "s" : "") + "; " +
+               target("E", c.target_youngs_modulus, c.youngs_modulus, c.error_youngs_modulus,
+                      " GPa", 1e9) +
+               "; " +
+               target("nu", c.target_poisson_ratio, c.poisson_ratio, c.error_poisson_ratio, "",
+                      1) +
+               "; tolerance " + num(100 * c.tolerance) + " %, " + std::to_string(c.iterations) +
+               " iteration" + (c.iterations > 1 ? "s" : "") + ")";
+  }
+  m.source = "ccnbd dem run " + scene_path + " (specimen swapped in; load model: " +
+             (load_model.empty() ? std::string("not read") : load_model) + ") with " + material +
              ", seeds " + std::to_string(base_seed) + "-" + std::to_string(base_seed + seeds - 1) +
              ", then ccnbd gmethod with E = " + num(mat.E / 1e9) + " GPa, nu = " + num(mat.nu) +
-             " (" + mat.elastic_source + "); mean over the seeds, 95 % interval";
+             " (" + mat.elastic_source + "), E_s without the damping work; mean over the "
+             "seeds, 95 % interval";
   for (const auto& [name, dir] : given_runs)
     m.source += "; " + name + ": the given run " + dir;
   m.run = [=](const Specimen& s, const compare::MethodContext& ctx)
@@ -318,7 +358,7 @@ compare::Method dem_gmethod(const std::string&                 scene_path,
                    {"energy_area_csv", "energy_area.csv"},
                    {"critical_front_csv", "critical_front.csv"}});
     nlohmann::json      per_seed = nlohmann::json::array();
-    std::vector<double> kv, ku, pv;
+    std::vector<double> kv, ku, pv, kd;
     for (const auto& x : runs)
     {
       const std::string tag = n > 1 ? "seed " + std::to_string(x.seed) + ": " : "";
@@ -335,6 +375,9 @@ compare::Method dem_gmethod(const std::string&                 scene_path,
            {"G_sd_over_groups_J_per_m2", reg.G_sd},
            {"kic_plane_strain_Pa_sqrt_m", x.kic},
            {"kic_regression_uncertainty_Pa_sqrt_m", x.kic_u},
+           {"damping_work_in_E_s", false},
+           {"G_with_damping_work_J_per_m2", x.G_other_damping},
+           {"kic_with_damping_work_Pa_sqrt_m", x.kic_other_damping},
            {"regression_groups", reg.groups.size()},
            {"ae_events_up_to_peak",
             x.summary.value("ae", nlohmann::json::object()).value("events_up_to_peak", -1L)},
@@ -345,7 +388,7 @@ compare::Method dem_gmethod(const std::string&                 scene_path,
            {"cached", x.cached}});
       pv.push_back(x.summary.value("peak_force_N", 0.0));
       if (!reg.groups.empty())
-        kv.push_back(x.kic), ku.push_back(x.kic_u);
+        kv.push_back(x.kic), ku.push_back(x.kic_u), kd.push_back(x.kic_other_damping);
     }
     double pmean = 0;
     for (double p : pv)
@@ -384,6 +427,13 @@ compare::Method dem_gmethod(const std::string&                 scene_path,
                                           "sum u_i^2/n^2 (u_i: each run's regression, nested "
                                           "groups fully correlated); t with Welch-Satterthwaite "
                                           "degrees of freedom (compare/stats.hpp)"}};
+    // The same mean and interval with the damping work counted in E_s (the other choice).
+    const auto ivd = compare::mean_interval(kd, std::vector<double>(kd.size(), 0.0));
+    r.details["kic_with_damping_work"] = {{"mean_Pa_sqrt_m", ivd.mean},
+                                          {"half_width_Pa_sqrt_m", ivd.half_width},
+                                          {"note", "E_s with the damping work E_d counted as "
+                                                   "fracture energy; t interval over the seeds "
+                                                   "only"}};
     if (static_cast<int>(kv.size()) < n)
       r.flag("seed without regression", std::to_string(n - kv.size()) + " of " +
                                             std::to_string(n) +

@@ -281,6 +281,7 @@ compare::Method fem_curved_stage(const std::vector<std::string>& sets)
           {"kic_lefm_Pa_sqrt_m", k_lefm},
           {"kic_gmethod_Pa_sqrt_m", k_g},
           {"kic_gmethod_regression_u_Pa_sqrt_m", run.value("kic_regression_uncertainty_Pa_sqrt_m", 0.0)},
+          {"kic_gmethod_with_damping_work_Pa_sqrt_m", run.value("kic_with_damping_work_Pa_sqrt_m", 0.0)},
           {"gmethod_over_lefm_minus_1", k_lefm > 0 ? k_g / k_lefm - 1 : 0.0},
           {"rule", "K_LEFM = P_max(run) Y*(the run's critical front) / (B sqrt(D)), the same DEM "
                    "run as the G-method's K_IC (the first seed, whose front this stage meshes)"}};

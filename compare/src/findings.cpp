@@ -110,7 +110,7 @@ std::vector<std::string> report_findings(const Report& r)
         " percentage points)." +
         (with_interval ? " Its cells with their 95 % intervals (MPa m^0.5): " + cells + "; " +
                              std::to_string(covering) + " of " + std::to_string(with_interval) +
-                             " intervals contain the SCB value."
+                             " intervals hold the SCB value."
                        : std::string(" Its cells carry no interval (a single run each).")));
   }
   else if (!gm && method_of(r, "g_method"))
@@ -133,6 +133,25 @@ std::vector<std::string> report_findings(const Report& r)
          "generalise the curvature effect beyond these fronts.";
     out.push_back(s);
   }
+  // 2b. The modelling choice the G-method's number depends on most: the damping work.
+  if (gm)
+  {
+    std::string cells;
+    for (const auto& s : r.set.specimens)
+    {
+      const auto& c = r.results.at(s.name).at("g_method");
+      if (c.computed && c.details.contains("kic_with_damping_work"))
+        cells += (cells.empty() ? "" : ", ") + s.name + " " +
+                 f(c.details["kic_with_damping_work"].value("mean_Pa_sqrt_m", 0.0) / 1e6, 3);
+    }
+    if (!cells.empty())
+      out.push_back("The G-method's K_IC depends strongly on one modelling choice: the cells "
+                    "count as fracture energy E_s the Eq. 8 "
+                    "residual less the work of the DEM's numerical damping (mean " +
+                    f(gm->mean / 1e6, 3) + " MPa m^0.5); with the damping work counted as "
+                    "fracture energy the same runs give (MPa m^0.5, mean over the seeds) " +
+                    cells + ". The paper's Eq. 8 has no damping term.");
+  }
   // 3b. The consistency check on the same DEM run: G-method against LEFM with that run's P_max
   // and the FEM Y* of its own front.
   std::string same;
@@ -149,15 +168,21 @@ std::vector<std::string> report_findings(const Report& r)
             f(c.value("kic_gmethod_Pa_sqrt_m", 0.0) / 1e6, 3) + " +- " +
             f(1.96 * c.value("kic_gmethod_regression_u_Pa_sqrt_m", 0.0) / 1e6, 3) + ", LEFM " +
             f(c.value("kic_lefm_Pa_sqrt_m", 0.0) / 1e6, 3) + " (" +
-            signed_pct(100 * c.value("gmethod_over_lefm_minus_1", 0.0)) + ")";
+            signed_pct(100 * c.value("gmethod_over_lefm_minus_1", 0.0)) + ")" +
+            (c.contains("kic_gmethod_with_damping_work_Pa_sqrt_m")
+                 ? ", G-method with the damping work counted " +
+                       f(c.value("kic_gmethod_with_damping_work_Pa_sqrt_m", 0.0) / 1e6, 3)
+                 : std::string());
   }
   if (!same.empty())
     out.push_back("The toolkit's consistency check on one and the same DEM run: the G-method's "
                   "K_IC against LEFM with that run's own peak force and the FEM Y* of its own "
                   "critical front (Eq. 1), MPa m^0.5, G-method +- 1.96 times its regression "
                   "uncertainty: " + same + ". Where the two disagree beyond that band, the DEM's "
-                  "fracture energy is not the LEFM energy release rate of its front; the report "
-                  "does not yet split the difference into its parts (outline area against the "
+                  "fracture energy is not the LEFM energy release rate of its front: the energy "
+                  "the run releases goes partly into broken bonds and partly into the work of "
+                  "its numerical damping, and LEFM counts both. The report does not yet split "
+                  "the rest of the difference into its parts (outline area against the "
                   "broken-bond surface, microcracking off the crack plane, an R-curve).");
   // 4. What is left: the Y* of the ISRM table against our FEM's on the same geometry.
   const auto table = ystar_ratios(r, "isrm", "fem_stca");

@@ -6,6 +6,8 @@
 #include "ccnbd/dem/calibrated_material.hpp"
 #include "ccnbd/dem/scene.hpp"
 
+#include "calibration_format.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -19,12 +21,7 @@ namespace fs = std::filesystem;
 
 namespace
 {
-std::string num(double v)
-{
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+using detail::num;
 
 void scale(ParameterSet& p, const std::string& key, double f)
 {

@@ -4,6 +4,8 @@
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/dem/scene.hpp"
 
+#include "calibration_format.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
@@ -12,12 +14,7 @@ namespace ccnbd::dem
 {
 namespace
 {
-std::string num(double v)
-{
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+using detail::num;
 
 std::string pct(double v)
 {

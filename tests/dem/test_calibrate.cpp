@@ -7,11 +7,12 @@
 #include "ccnbd/dem/calibrated_material.hpp"
 #include "ccnbd/dem/scene.hpp"
 
+#include "calibration_scenes.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
-#include <unistd.h>
 
 using namespace ccnbd;
 using namespace ccnbd::dem;
@@ -19,15 +20,12 @@ namespace fs = std::filesystem;
 
 namespace
 {
-const std::string strength_scene = CCNBD_SOURCE_DIR "/data/scenes/brazilian-synthetic.toml";
-const std::string modulus_scene  = CCNBD_SOURCE_DIR "/data/scenes/ucs-synthetic.toml";
+using test::modulus_scene;
+using test::strength_scene;
 
 std::string scratch(const std::string& name)
 {
-  const fs::path d =
-      fs::temp_directory_path() / ("ccnbd-test-calibrate-" + std::to_string(getpid()) + "-" + name);
-  fs::remove_all(d);
-  return d.string();
+  return test::scratch("calibrate", name, false);
 }
 } // namespace
 
