@@ -24,7 +24,7 @@ test: build
 report: build
 	$(CCNBD) report --specimens data/dazhou-ccnbd.csv --out $(OUT) \
 		--fem-convergence docs/fem-ystar-convergence-C-8.csv \
-		$(if $(wildcard docs/gmethod-study-runs.csv),--dem-resolution docs/gmethod-study-runs.csv)
+		$(if $(wildcard docs/gmethod-study-calibrated-runs.csv),--dem-resolution docs/gmethod-study-calibrated-runs.csv)
 	$(CCNBD) geometry --specimens data/dazhou-ccnbd.csv --json $(OUT)/geometry.json
 	$(CCNBD) kic --specimens data/dazhou-ccnbd.csv --json $(OUT)/kic.json
 	cp data/materials/dazhou-sandstone-calibrated-c8-coarse-jaws.toml $(OUT)/dem-material.toml
