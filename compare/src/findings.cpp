@@ -4,6 +4,8 @@
 // missing (a method not run) is left out or says what is missing.
 #include "ccnbd/compare/report.hpp"
 
+#include "figures_util.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,12 +14,7 @@ namespace ccnbd::compare
 {
 namespace
 {
-std::string f(double v, int digits)
-{
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
-}
+using figures_detail::fmt;
 
 std::string signed_pct(double v)
 {
@@ -80,11 +77,11 @@ std::vector<std::string> report_findings(const Report& r)
   for (std::size_t i = 0; i < r.methods.size(); ++i)
     if (r.summary[i].n > 0)
       gaps += (gaps.empty() ? "" : "; ") + r.methods[i].label + " " +
-              f(r.summary[i].mean / 1e6, 3) + " (" + signed_pct(r.summary[i].vs_reference_percent) +
+              fmt(r.summary[i].mean / 1e6, 3) + " (" + signed_pct(r.summary[i].vs_reference_percent) +
               ", n = " + std::to_string(r.summary[i].n) + ")";
   if (!gaps.empty())
     out.push_back("The CCNBD-SCB gap, as the mean K_IC over the specimens against the SCB "
-                  "reference " + f(ref / 1e6, 3) + " MPa m^0.5: " + gaps + ".");
+                  "reference " + fmt(ref / 1e6, 3) + " MPa m^0.5: " + gaps + ".");
   // 2. Does the G-method narrow the gap?
   const auto* gm   = summary_of(r, "g_method");
   const auto* isrm = summary_of(r, "isrm");
@@ -100,13 +97,13 @@ std::vector<std::string> report_findings(const Report& r)
         continue;
       ++with_interval;
       covering += std::abs(c.kic - ref) <= c.kic_half_width;
-      cells += (cells.empty() ? "" : ", ") + s.name + " " + f(c.kic / 1e6, 3) + " +- " +
-               f(c.kic_half_width / 1e6, 3);
+      cells += (cells.empty() ? "" : ", ") + s.name + " " + fmt(c.kic / 1e6, 3) + " +- " +
+               fmt(c.kic_half_width / 1e6, 3);
     }
     out.push_back(
         std::string("The DEM G-method ") + (dg < di ? "narrows" : "does not narrow") +
-        " the gap: its mean lies " + f(dg, 1) + " % from SCB against " + f(di, 1) +
-        " % for ISRM (" + (dg < di ? "narrower by " : "wider by ") + f(std::abs(di - dg), 1) +
+        " the gap: its mean lies " + fmt(dg, 1) + " % from SCB against " + fmt(di, 1) +
+        " % for ISRM (" + (dg < di ? "narrower by " : "wider by ") + fmt(std::abs(di - dg), 1) +
         " percentage points)." +
         (with_interval ? " Its cells with their 95 % intervals (MPa m^0.5): " + cells + "; " +
                              std::to_string(covering) + " of " + std::to_string(with_interval) +
@@ -142,13 +139,13 @@ std::vector<std::string> report_findings(const Report& r)
       const auto& c = r.results.at(s.name).at("g_method");
       if (c.computed && c.details.contains("kic_with_damping_work"))
         cells += (cells.empty() ? "" : ", ") + s.name + " " +
-                 f(c.details["kic_with_damping_work"].value("mean_Pa_sqrt_m", 0.0) / 1e6, 3);
+                 fmt(c.details["kic_with_damping_work"].value("mean_Pa_sqrt_m", 0.0) / 1e6, 3);
     }
     if (!cells.empty())
       out.push_back("The G-method's K_IC depends strongly on one modelling choice: the cells "
                     "count as fracture energy E_s the Eq. 8 "
                     "residual less the work of the DEM's numerical damping (mean " +
-                    f(gm->mean / 1e6, 3) + " MPa m^0.5); with the damping work counted as "
+                    fmt(gm->mean / 1e6, 3) + " MPa m^0.5); with the damping work counted as "
                     "fracture energy the same runs give (MPa m^0.5, mean over the seeds) " +
                     cells + ". The paper's Eq. 8 has no damping term.");
   }
@@ -164,14 +161,14 @@ std::vector<std::string> report_findings(const Report& r)
     const auto& c = it->second.details["same_run_check"];
     same += (same.empty() ? "" : "; ") + s.name + " (seed " +
             std::to_string(c.value("seed", -1L)) + ", P_max " +
-            f(c.value("dem_peak_force_N", 0.0), 0) + " N): G-method " +
-            f(c.value("kic_gmethod_Pa_sqrt_m", 0.0) / 1e6, 3) + " +- " +
-            f(1.96 * c.value("kic_gmethod_regression_u_Pa_sqrt_m", 0.0) / 1e6, 3) + ", LEFM " +
-            f(c.value("kic_lefm_Pa_sqrt_m", 0.0) / 1e6, 3) + " (" +
+            fmt(c.value("dem_peak_force_N", 0.0), 0) + " N): G-method " +
+            fmt(c.value("kic_gmethod_Pa_sqrt_m", 0.0) / 1e6, 3) + " +- " +
+            fmt(1.96 * c.value("kic_gmethod_regression_u_Pa_sqrt_m", 0.0) / 1e6, 3) + ", LEFM " +
+            fmt(c.value("kic_lefm_Pa_sqrt_m", 0.0) / 1e6, 3) + " (" +
             signed_pct(100 * c.value("gmethod_over_lefm_minus_1", 0.0)) + ")" +
             (c.contains("kic_gmethod_with_damping_work_Pa_sqrt_m")
                  ? ", G-method with the damping work counted " +
-                       f(c.value("kic_gmethod_with_damping_work_Pa_sqrt_m", 0.0) / 1e6, 3)
+                       fmt(c.value("kic_gmethod_with_damping_work_Pa_sqrt_m", 0.0) / 1e6, 3)
                  : std::string());
   }
   if (!same.empty())
