@@ -370,7 +370,7 @@ void add_report(CLI::App& app, Common& common)
         // (one DEM run before the stages, cached; the workers find it) unless one is assumed.
         const auto coh = std::find_if(methods.begin(), methods.end(),
                                       [](auto& x) { return x.key == "cohesive"; });
-        if (coh != methods.end() && !(opt->sigma_t_MPa > 0) && material.calibrated)
+        if (coh != methods.end() && brazilian && material.calibrated)
         {
           const auto b = report_stage::dem_brazilian_strength(opt->dem_scene, material,
                                                               ctx.cache_dir, opt->threads);
@@ -421,7 +421,7 @@ void add_report(CLI::App& app, Common& common)
         if (validity.count("isrm"))
           report.inputs.push_back(
               {"ISRM validity range", fs::absolute(validity["isrm"].path).string()});
-        if (std::find(opt->methods.begin(), opt->methods.end(), "g_method") != opt->methods.end())
+        if (selected("g_method"))
         {
           report.inputs.push_back({"DEM scene", fs::absolute(opt->dem_scene).string()});
           if (opt->dem_material != "none")

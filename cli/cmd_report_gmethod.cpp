@@ -105,6 +105,37 @@ struct SeedRun
   double                 kic_other_damping = 0, G_other_damping = 0; ///< the other E_d choice
 };
 
+// A DEM run of the report's cache: the scene text in cache/scene-<tag>.toml, its run in
+// cache/dem-<tag>, run only when that folder holds no summary.json (`what` names it in the log).
+struct CachedRun
+{
+  std::string dir, scene_file;
+  bool        cached = false;
+};
+
+CachedRun cached_dem_run(const std::string& scene_text,
+                         const std::string& cache_dir,
+                         const std::string& tag,
+                         int                threads,
+                         const std::string& what)
+{
+  CachedRun run{cache_dir + "/dem-" + tag, cache_dir + "/scene-" + tag + ".toml"};
+  run.cached = fs::exists(run.dir + "/summary.json");
+  if (run.cached)
+  {
+    log::info("report: " + what + " reused from " + run.dir);
+    return run;
+  }
+  fs::create_directories(cache_dir);
+  write_file_atomic(run.scene_file, scene_text);
+  log::info("report: " + what + " (" + run.scene_file + ")");
+  dem::RunOptions o;
+  o.out_dir = run.dir;
+  o.threads = threads;
+  dem::run_scene(run.scene_file, o);
+  return run;
+}
+
 // The DEM run of one seed (the scene with the specimen, the material and the seed swapped in),
 // reused from the cache when its inputs did not change, then the G-method on it.
 SeedRun run_seed(const Specimen&               s,
@@ -131,24 +162,12 @@ SeedRun run_seed(const Specimen&               s,
         "\n[scene]\nspecimen = " + s.name + "\nspecimens = " +
         fs::absolute(specimens_path).string() + "\nseed = " + std::to_string(seed) + "\n";
     const std::string key = fnv1a(scene_text + specimen_row(s) + version_string());
-    const std::string tag = s.name + "-s" + std::to_string(seed) + "-" + key;
-    run.dir               = ctx.cache_dir + "/dem-" + tag;
-    run.scene_file        = ctx.cache_dir + "/scene-" + tag + ".toml";
-    run.cached            = fs::exists(run.dir + "/summary.json");
-    if (!run.cached)
-    {
-      fs::create_directories(ctx.cache_dir);
-      write_file_atomic(run.scene_file, scene_text);
-      log::info("report: DEM run of " + s.name + ", seed " + std::to_string(seed) + " (" +
-                scene_path + ")");
-      dem::RunOptions o;
-      o.out_dir = run.dir;
-      o.threads = ctx.threads;
-      dem::run_scene(run.scene_file, o);
-    }
-    else
-      log::info("report: DEM run of " + s.name + ", seed " + std::to_string(seed) +
-                " reused from " + run.dir);
+    const auto        c   = cached_dem_run(scene_text, ctx.cache_dir,
+                                  s.name + "-s" + std::to_string(seed) + "-" + key, ctx.threads,
+                                  "DEM run of " + s.name + ", seed " + std::to_string(seed));
+    run.dir               = c.dir;
+    run.scene_file        = c.scene_file;
+    run.cached            = c.cached;
   }
   run.summary_path = run.dir + "/summary.json";
   run.summary      = nlohmann::json::parse(read_text_file(run.summary_path, "DEM summary"));
@@ -229,33 +248,20 @@ BrazilianStrength dem_brazilian_strength(const std::string& scene_path,
                                          const std::string& cache_dir,
                                          int                threads)
 {
-  fs::path sp = dem::scene_parameters().text("scene.specimens");
-  {
-    ParameterSet p = dem::scene_parameters();
-    p.parse_file(scene_path);
-    sp = p.text("scene.specimens");
-    if (sp.is_relative())
-      sp = fs::absolute(fs::path(scene_path).parent_path() / sp).lexically_normal();
-  }
+  ParameterSet p = dem::scene_parameters();
+  p.parse_file(scene_path);
+  fs::path sp = p.text("scene.specimens"); // relative to the scene's folder, as read_scene takes it
+  if (sp.is_relative())
+    sp = fs::absolute(fs::path(scene_path).parent_path() / sp).lexically_normal();
   const std::string text = read_text_file(scene_path, "DEM scene") +
                            (mat.calibrated ? mat.calibrated->scene_overrides() : std::string()) +
                            "\n[scene]\nshape = brazilian\nspecimens = " + sp.string() +
                            "\n[run]\nsnapshots = no\n";
-  const std::string key  = fnv1a(text + version_string());
+  const auto run = cached_dem_run(text, cache_dir, "brazilian-" + fnv1a(text + version_string()),
+                                  threads, "DEM Brazilian test of the material");
   BrazilianStrength b;
-  b.run_dir                = cache_dir + "/dem-brazilian-" + key;
-  const std::string scene  = cache_dir + "/scene-brazilian-" + key + ".toml";
-  if (!fs::exists(b.run_dir + "/summary.json"))
-  {
-    fs::create_directories(cache_dir);
-    write_file_atomic(scene, text);
-    log::info("report: DEM Brazilian test of the material (" + scene + ")");
-    dem::RunOptions o;
-    o.out_dir = b.run_dir;
-    o.threads = threads;
-    dem::run_scene(scene, o);
-  }
-  const auto sc = dem::read_scene(scene);
+  b.run_dir     = run.dir;
+  const auto sc = dem::read_scene(run.scene_file);
   const auto j  = nlohmann::json::parse(read_text_file(b.run_dir + "/summary.json", "DEM summary"));
   b.peak_force  = j.at("peak_force_N").get<double>();
   b.seed        = j.value("seed", -1L);
