@@ -4,6 +4,7 @@
 #include "dem_resolution.hpp"
 #include "report_stages.hpp"
 
+#include "ccnbd/compare/gmethod_decomposition.hpp"
 #include "ccnbd/compare/gmethod_run.hpp"
 #include "ccnbd/compare/stats.hpp"
 #include "ccnbd/core/error.hpp"
@@ -103,7 +104,37 @@ struct SeedRun
   bool                   cached = false;
   double                 kic = 0, kic_u = 0; ///< plane strain, and its regression uncertainty
   double                 kic_other_damping = 0, G_other_damping = 0; ///< the other E_d choice
+  /// the parts against LEFM (compare/gmethod_decomposition.hpp); has_parts false without the
+  /// run's particle radius
+  compare::GMethodDecomposition parts;
+  bool                          has_parts = false;
 };
+
+// The measured parts of one run (null without them): off-plane breaks, the R-curve windows, the
+// bond energy per area, the clean-cut G of the packing.
+nlohmann::json parts_json(const SeedRun& x)
+{
+  if (!x.has_parts)
+    return nullptr;
+  const auto& p = x.parts;
+  return {{"off_plane_distance_m", p.off_plane_distance},
+          {"up_to_step", p.up_to_step},
+          {"events", p.events},
+          {"events_off_plane", p.events_off_plane},
+          {"off_plane_count_fraction", p.off_plane_count_fraction},
+          {"off_plane_energy_fraction", p.off_plane_energy_fraction},
+          {"bond_energy_J", p.bond_energy},
+          {"bond_energy_per_area_J_per_m2", p.bond_energy_per_area},
+          {"r_curve_window_area_m2", p.window_area},
+          {"r_curve_window_G_J_per_m2", p.window_G},
+          {"r_curve_ratio_last_over_first", p.r_curve_ratio},
+          {"G_J_per_m2", x.gm.regression.G_mean},
+          {"G_with_damping_work_J_per_m2", x.G_other_damping},
+          {"rule", "events and bond energy up to the widest regression group's last sample; "
+                   "off-plane: |y| beyond two mean particle diameters; R-curve: least-squares "
+                   "dE_s/dA in 4 windows of equal area growth from the first crack to the run's "
+                   "end (compare/gmethod_decomposition.hpp)"}};
+}
 
 // A DEM run of the report's cache: the scene text in cache/scene-<tag>.toml, its run in
 // cache/dem-<tag>, run only when that folder holds no summary.json (`what` names it in the log).
@@ -192,6 +223,14 @@ SeedRun run_seed(const Specimen&               s,
   const auto alt                = compare::run_gmethod(events, energy(other.subtract_damping), g, other);
   run.kic_other_damping         = alt.kic_plane_strain;
   run.G_other_damping           = alt.regression.G_mean;
+  // Issue 26, item 5: the parts of the difference to LEFM that the run itself measures. A break
+  // is off the crack plane beyond two mean particle diameters (the main crack meanders by about
+  // one).
+  if (go.resolution.is_object() && go.resolution.value("radius_mean_m", 0.0) > 0)
+  {
+    run.parts = compare::decompose_gmethod(events, run.gm, 4 * go.resolution["radius_mean_m"].get<double>());
+    run.has_parts = true;
+  }
   // The G-method's files of a given run go to the report's folder, never into that run.
   run.gdir = given_dir.empty() ? run.dir + "/gmethod" : ctx.out_dir + "/gmethod-" + s.name;
   compare::write_gmethod_outputs(run.gm, go, g, run.gdir, "ccnbd report");
@@ -390,6 +429,8 @@ compare::Method dem_gmethod(const std::string&                 scene_path,
            {"ae_fraction_near_platens_at_peak",
             x.summary.value("ae", nlohmann::json::object())
                 .value("fraction_near_platens_at_peak", -1.0)},
+           {"peak_alpha_equivalent", x.gm.peak_alpha_equivalent},
+           {"parts", parts_json(x)},
            {"wall_s", x.summary.value("wall_seconds", 0.0)},
            {"cached", x.cached}});
       pv.push_back(x.summary.value("peak_force_N", 0.0));

@@ -13,6 +13,7 @@
 #include "ccnbd/core/params.hpp"
 #include "ccnbd/core/version.hpp"
 #include "ccnbd/fem/cohesive_ccnbd.hpp"
+#include "ccnbd/compare/stats.hpp"
 #include "ccnbd/fem/curved_front.hpp"
 #include "ccnbd/fem/elasticity.hpp"
 #include "ccnbd/fem/isok.hpp"
@@ -191,6 +192,114 @@ void artifact_if(compare::MethodResult& r, const std::string& role, const std::s
   if (fs::exists(path))
     r.artifacts[role] = path;
 }
+// Y*_energy of the STCA sweep at alpha: the quadratic through the three sweep points nearest
+// to it (the sweep's spacing is 0.033 in alpha; the curve is smooth there). NaN outside it.
+double stca_ystar_at(const nlohmann::json& ystar_json, double alpha)
+{
+  std::vector<std::pair<double, double>> c;
+  for (const auto& p : ystar_json.at("curve"))
+    c.emplace_back(p.at("alpha").get<double>(), p.at("Y_energy").get<double>());
+  if (c.size() < 3 || alpha < c.front().first || alpha > c.back().first)
+    return std::nan("");
+  std::size_t k = 1;
+  while (k + 2 < c.size() && c[k].first < alpha)
+    ++k;
+  const auto [x0, y0] = c[k - 1];
+  const auto [x1, y1] = c[k];
+  const auto [x2, y2] = c[k + 1];
+  return y0 * (alpha - x1) * (alpha - x2) / ((x0 - x1) * (x0 - x2)) +
+         y1 * (alpha - x0) * (alpha - x2) / ((x1 - x0) * (x1 - x2)) +
+         y2 * (alpha - x0) * (alpha - x1) / ((x2 - x0) * (x2 - x1));
+}
+
+// Issue 26, item 5, over every seed of the cell: LEFM on each run with its own P_max and the Y*
+// of its own critical front, taken as the STCA Y* at that front's equivalent crack length times
+// the curvature ratio this stage measured on the first seed's front (one FEM solve per specimen
+// instead of one per seed); the difference G-method/LEFM - 1 per seed, its mean and 95 % interval
+// (compare::mean_interval, the seeds' scatter and each run's regression), and the parts the runs
+// measure (the damping work, off-plane breaks, the R-curve).
+nlohmann::json consistency_over_seeds(const Specimen&              s,
+                                      const compare::MethodResult& dem,
+                                      const compare::MethodResult& stca,
+                                      double                       y_front,
+                                      double                       alpha_front)
+{
+  const std::string ypath = stca.details.value("run_dir", std::string()) + "/ystar.json";
+  if (!fs::exists(ypath))
+    return nullptr;
+  const auto   yj    = nlohmann::json::parse(read_text_file(ypath, "STCA Y* sweep"));
+  const double y_ref = stca_ystar_at(yj, alpha_front);
+  if (!(y_ref > 0))
+    return nullptr;
+  const double        curvature = y_front / y_ref - 1;
+  nlohmann::json      rows      = nlohmann::json::array();
+  std::vector<double> d, u, damp, off, rc;
+  for (const auto& run : dem.details["seeds"])
+  {
+    const double a = run.value("peak_alpha_equivalent", 0.0), P = run.value("peak_force_N", 0.0);
+    const double kg = run.value("kic_plane_strain_Pa_sqrt_m", 0.0);
+    const double y  = stca_ystar_at(yj, a) * (1 + curvature);
+    if (!(y > 0) || !(kg > 0))
+      continue;
+    const double kl = compare::kic_from_ystar(P, s.B, s.D(), y);
+    d.push_back(kg / kl - 1);
+    u.push_back(run.value("kic_regression_uncertainty_Pa_sqrt_m", 0.0) / kl);
+    nlohmann::json row = {{"seed", run.value("seed", -1L)},
+                          {"peak_force_N", P},
+                          {"alpha_equivalent", a},
+                          {"ystar", y},
+                          {"kic_lefm_Pa_sqrt_m", kl},
+                          {"kic_gmethod_Pa_sqrt_m", kg},
+                          {"gmethod_over_lefm_minus_1", d.back()}};
+    const double kgd = run.value("kic_with_damping_work_Pa_sqrt_m", 0.0);
+    if (kgd > 0)
+    {
+      damp.push_back(kgd / kl - 1);
+      row["gmethod_with_damping_work_over_lefm_minus_1"] = damp.back();
+    }
+    if (run.contains("parts") && run["parts"].is_object())
+    {
+      off.push_back(run["parts"].value("off_plane_energy_fraction", 0.0));
+      if (run["parts"].value("r_curve_ratio_last_over_first", 0.0) > 0)
+        rc.push_back(run["parts"]["r_curve_ratio_last_over_first"].get<double>());
+    }
+    rows.push_back(row);
+  }
+  if (d.empty())
+    return nullptr;
+  const auto iv   = compare::mean_interval(d, u);
+  const auto mean = [](const std::vector<double>& v)
+  {
+    double m = 0;
+    for (double x : v)
+      m += x / double(v.size());
+    return v.empty() ? std::nan("") : m;
+  };
+  const auto range = [](const std::vector<double>& v)
+  {
+    return v.empty() ? nlohmann::json()
+                     : nlohmann::json{*std::min_element(v.begin(), v.end()),
+                                      *std::max_element(v.begin(), v.end())};
+  };
+  const auto ivd = damp.size() >= 2 ? compare::mean_interval(damp, std::vector<double>(damp.size(), 0.0))
+                                    : compare::MeanInterval{};
+  return {{"per_seed", rows},
+          {"n_seeds", iv.n},
+          {"mean_gmethod_over_lefm_minus_1", iv.mean},
+          {"half_width_95", iv.half_width},
+          {"with_damping_work_mean", damp.empty() ? nlohmann::json() : nlohmann::json(mean(damp))},
+          {"with_damping_work_half_width_95",
+           damp.size() >= 2 ? nlohmann::json(ivd.half_width) : nlohmann::json()},
+          {"off_plane_energy_fraction_mean", off.empty() ? nlohmann::json() : nlohmann::json(mean(off))},
+          {"off_plane_energy_fraction_range", range(off)},
+          {"r_curve_ratio_mean", rc.empty() ? nlohmann::json() : nlohmann::json(mean(rc))},
+          {"r_curve_ratio_range", range(rc)},
+          {"curvature_ratio_first_seed", curvature},
+          {"rule", "per seed: K_LEFM = P_max Y*_STCA(alpha_eq of the run's critical front) (1 + c) "
+                   "/ (B sqrt(D)), c = Y*(first seed's front)/Y*_STCA(its alpha_eq) - 1; the "
+                   "difference K_G/K_LEFM - 1, mean and 95 % interval over the seeds with each "
+                   "run's regression uncertainty (compare::mean_interval)"}};
+}
 } // namespace
 
 void check_levels(const std::vector<std::string>& curved,
@@ -285,6 +394,9 @@ compare::Method fem_curved_stage(const std::vector<std::string>& sets)
           {"gmethod_over_lefm_minus_1", k_lefm > 0 ? k_g / k_lefm - 1 : 0.0},
           {"rule", "K_LEFM = P_max(run) Y*(the run's critical front) / (B sqrt(D)), the same DEM "
                    "run as the G-method's K_IC (the first seed, whose front this stage meshes)"}};
+      if (const auto* stca = ctx.earlier("fem_stca"); stca && stca->computed)
+        r.details["consistency_over_seeds"] =
+          consistency_over_seeds(s, *dem, *stca, r.ystar, j.value("alpha_equivalent", 0.0));
     }
     r.compute_wall_s = seconds_since(t0);
     r.artifacts["front_K_csv"] = dir + "/front_K.csv";

@@ -6,12 +6,19 @@
 #   level 0, 1, 2   uniform packings data/scenes/ccnbd-c8-level{0,1,2}.toml with jaws, calibrated
 #                   here (the UCS cylinder ucs-coarse.toml scaled with the particle radius, so
 #                   that it holds as many particles: R = 10 mm x r / 0.845 mm, L = 4 R)
+#   paper           the paper's 0.35-0.39 mm particles where the crack runs, 1.5 x outside, the
+#                   band carved from the uniform packing (ccnbd-c8-paper-band-ratio15-carved.toml,
+#                   the design shown within 2 % of the uniform scene, docs/dem-calibration.md
+#                   Sect. 3) with jaws, calibrated here from START (the band's factors by default);
+#                   its UCS cylinder has the fine radii
 #   band            the report's scene data/scenes/ccnbd-c8-coarse-jaws.toml with the shipped
 #                   material data/materials/dazhou-sandstone-calibrated-c8-coarse-jaws.toml
 # then `ccnbd gmethod-study` on the calibrated scenes, SEEDS seeds each (default 5), K_IC with
 # E = 3.66 GPa and nu = 0.28 (the targets, reached to 2 % at every level). Finished steps are
 # reused. Run from anywhere:
-#   scripts/gmethod-resolution-calibrated.sh [BUILD_DIR] [OUT_DIR] [SEEDS] [LEVELS]
+#   scripts/gmethod-resolution-calibrated.sh [BUILD_DIR] [OUT_DIR] [SEEDS] [LEVELS] [SCENES_ONLY]
+# LEVELS: any of 0 1 2 paper (default "0 1 2"); SCENES_ONLY=1 runs the study on those levels only
+# (no band level). START: extra `dem calibrate` options, e.g. the initial factors.
 set -e
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -19,10 +26,12 @@ build=${1:-build}
 out=${2:-out/gmethod-study-calibrated}
 seeds=${3:-5}
 levels=${4:-"0 1 2"}
+only=${5:-0}
 mkdir -p "$out"
 scenes=""
 for L in $levels; do
   src=data/scenes/ccnbd-c8-level$L.toml
+  [ "$L" = paper ] && src=data/scenes/ccnbd-c8-paper-band-ratio15-carved.toml
   rmin=$(sed -n 's/^radius_min = \([0-9.e-]*\).*/\1/p' $src)
   rmax=$(sed -n 's/^radius_max = \([0-9.e-]*\).*/\1/p' $src)
   jaws=$out/level$L-jaws.toml
@@ -42,13 +51,14 @@ PY
     "$build/cli/ccnbd" --quiet dem calibrate --strength-scene $jaws --target-pmax-from-specimen \
       --modulus-scene $ucs --reference data/reference-kic.csv --target-nu 0.28 \
       --out "$out/cal-level$L" --tolerance 0.02 --max-iterations 8 --threads 2 \
-      --material-out "$out/cal-level$L/material.toml"
+      --material-out "$out/cal-level$L/material.toml" ${START:-}
   fi
   cp "$out/cal-level$L/calibrated_scene_strength.toml" "$out/ccnbd-c8-level$L-jaws-calibrated.toml"
   scenes="$scenes $out/ccnbd-c8-level$L-jaws-calibrated.toml"
 done
 band=$out/ccnbd-c8-coarse-jaws-calibrated.toml
-{ cat data/scenes/ccnbd-c8-coarse-jaws.toml; sed -n '/^\[particle\]/,$p' data/materials/dazhou-sandstone-calibrated-c8-coarse-jaws.toml;
+[ "$only" = 1 ] && band=""
+[ -n "$band" ] && { cat data/scenes/ccnbd-c8-coarse-jaws.toml; sed -n '/^\[particle\]/,$p' data/materials/dazhou-sandstone-calibrated-c8-coarse-jaws.toml;
   printf '\n[scene]\nspecimens = %s/data/dazhou-ccnbd.csv\n' "$root"; } > $band
 "$build/cli/ccnbd" --quiet gmethod-study $scenes $band --out "$out/study" --E 3.66 --nu 0.28 \
   --seeds "$seeds" --seeded-levels 4 --threads 2

@@ -124,10 +124,34 @@ std::vector<std::string> report_findings(const Report& r)
       s += "on the DEM's critical front differs from the STCA Y*_min by " + range_text(curved);
     if (!isok.empty())
       s += std::string(curved.empty() ? "" : "; ") + "on the iso-K fronts by " + range_text(isok);
-    s += ". These fronts come from the report's DEM and iso-K levels; a strongly curved front "
-         "(the paper's Fig. 6 shapes) is not tested here, and ccnbd front ystar does not yet "
-         "check its energy route on such fronts (docs/fem-curved.md), so the report does not "
-         "generalise the curvature effect beyond these fronts.";
+    // the second route on the same meshes (docs/fem-curved.md "Two routes")
+    std::string routes;
+    double      worst = 0, tol = 0;
+    int         checked = 0, flagged = 0;
+    for (const auto& sp : r.set.specimens)
+    {
+      const auto it = r.results.at(sp.name).find("fem_curved");
+      if (it == r.results.at(sp.name).end() || !it->second.computed ||
+          !it->second.details.contains("second_route") ||
+          !it->second.details["second_route"].is_object())
+        continue;
+      const auto&  sr = it->second.details["second_route"];
+      const double d  = sr.value("difference", 0.0);
+      tol             = sr.value("tolerance", 0.0);
+      ++checked;
+      flagged += std::abs(d) > tol ? 1 : 0;
+      worst = std::abs(d) > std::abs(worst) ? d : worst;
+      routes += (routes.empty() ? "" : ", ") + sp.name + " " + signed_pct(100 * d);
+    }
+    s += ". These fronts come from the report's DEM and iso-K levels.";
+    if (checked > 0)
+      s += " A second route to the DEM front's Y* on the same mesh (the mesh morphed along the "
+           "front's normal, its ends sliding along the saw-cut edge) gives, against the domain "
+           "integral: " + routes + " (tolerance " + fmt(100 * tol, 1) + " %; " +
+           std::to_string(flagged) + " of " + std::to_string(checked) + " fronts flagged).";
+    s += " The report does not generalise the curvature effect beyond these fronts: a front "
+         "whose centre leads its ends by several millimetres (the paper's Fig. 6 shapes) lowers "
+         "Y* by more, measured with both routes in docs/fem-curved.md (\"Two routes\").";
     out.push_back(s);
   }
   // 2b. The modelling choice the G-method's number depends on most: the damping work.
@@ -149,38 +173,57 @@ std::vector<std::string> report_findings(const Report& r)
                     "fracture energy the same runs give (MPa m^0.5, mean over the seeds) " +
                     cells + ". The paper's Eq. 8 has no damping term.");
   }
-  // 3b. The consistency check on the same DEM run: G-method against LEFM with that run's P_max
-  // and the FEM Y* of its own front.
-  std::string same;
-  for (const auto& s : r.set.specimens)
+  // 3b. The consistency check on the same DEM runs: G-method against LEFM with each run's P_max
+  // and the FEM Y* of its own front, over the seeds, and the parts the runs measure.
+  std::string same, parts;
+  for (const auto& sp : r.set.specimens)
   {
-    const auto it = r.results.at(s.name).find("fem_curved");
-    if (it == r.results.at(s.name).end() || !it->second.computed ||
-        !it->second.details.contains("same_run_check"))
+    const auto it = r.results.at(sp.name).find("fem_curved");
+    if (it == r.results.at(sp.name).end() || !it->second.computed)
       continue;
-    const auto& c = it->second.details["same_run_check"];
-    same += (same.empty() ? "" : "; ") + s.name + " (seed " +
-            std::to_string(c.value("seed", -1L)) + ", P_max " +
-            fmt(c.value("dem_peak_force_N", 0.0), 0) + " N): G-method " +
-            fmt(c.value("kic_gmethod_Pa_sqrt_m", 0.0) / 1e6, 3) + " +- " +
-            fmt(1.96 * c.value("kic_gmethod_regression_u_Pa_sqrt_m", 0.0) / 1e6, 3) + ", LEFM " +
-            fmt(c.value("kic_lefm_Pa_sqrt_m", 0.0) / 1e6, 3) + " (" +
-            signed_pct(100 * c.value("gmethod_over_lefm_minus_1", 0.0)) + ")" +
-            (c.contains("kic_gmethod_with_damping_work_Pa_sqrt_m")
-                 ? ", G-method with the damping work counted " +
-                       fmt(c.value("kic_gmethod_with_damping_work_Pa_sqrt_m", 0.0) / 1e6, 3)
-                 : std::string());
+    const auto& det = it->second.details;
+    if (det.contains("consistency_over_seeds") && det["consistency_over_seeds"].is_object())
+    {
+      const auto& c = det["consistency_over_seeds"];
+      same += (same.empty() ? "" : "; ") + sp.name + " " +
+              signed_pct(100 * c.value("mean_gmethod_over_lefm_minus_1", 0.0)) + " +- " +
+              fmt(100 * c.value("half_width_95", 0.0), 1) + " % (" +
+              std::to_string(c.value("n_seeds", 0)) + " seeds)";
+      std::string p;
+      if (c.contains("with_damping_work_mean") && c["with_damping_work_mean"].is_number())
+        p += "with the damping work counted " +
+             signed_pct(100 * c["with_damping_work_mean"].get<double>());
+      if (c.contains("off_plane_energy_fraction_mean") &&
+          c["off_plane_energy_fraction_mean"].is_number())
+        p += std::string(p.empty() ? "" : ", ") + "off-plane breaks hold " +
+             fmt(100 * c["off_plane_energy_fraction_mean"].get<double>(), 0) +
+             " % of the broken bonds' energy";
+      if (c.contains("r_curve_ratio_mean") && c["r_curve_ratio_mean"].is_number())
+        p += std::string(p.empty() ? "" : ", ") + "dE_s/dA late over early in the run " +
+             fmt(c["r_curve_ratio_mean"].get<double>(), 2);
+      if (!p.empty())
+        parts += (parts.empty() ? "" : "; ") + sp.name + ": " + p;
+    }
+    else if (det.contains("same_run_check"))
+    {
+      const auto& c = det["same_run_check"];
+      same += (same.empty() ? "" : "; ") + sp.name + " (seed " +
+              std::to_string(c.value("seed", -1L)) + " only) " +
+              signed_pct(100 * c.value("gmethod_over_lefm_minus_1", 0.0));
+    }
   }
   if (!same.empty())
-    out.push_back("The toolkit's consistency check on one and the same DEM run: the G-method's "
-                  "K_IC against LEFM with that run's own peak force and the FEM Y* of its own "
-                  "critical front (Eq. 1), MPa m^0.5, G-method +- 1.96 times its regression "
-                  "uncertainty: " + same + ". Where the two disagree beyond that band, the DEM's "
-                  "fracture energy is not the LEFM energy release rate of its front: the energy "
-                  "the run releases goes partly into broken bonds and partly into the work of "
-                  "its numerical damping, and LEFM counts both. The report does not yet split "
-                  "the rest of the difference into its parts (outline area against the "
-                  "broken-bond surface, microcracking off the crack plane, an R-curve).");
+    out.push_back("The toolkit's consistency check on the same DEM runs: the G-method's K_IC "
+                  "against LEFM with each run's own peak force and the FEM Y* of its own "
+                  "critical front (Eq. 1), G-method/LEFM - 1, mean +- 95 % interval over the "
+                  "seeds: " + same + "." +
+                  (parts.empty()
+                       ? std::string()
+                       : " Its parts, measured on the same runs: " + parts +
+                             ". The damping work is the energy the runs release that the "
+                             "G-method's E_s leaves out; off-plane breaks are energy E_s counts "
+                             "and LEFM's crack does not; a late-over-early ratio above 1 is an "
+                             "R-curve, which one slope about the peak averages over."));
   // 4. What is left: the Y* of the ISRM table against our FEM's on the same geometry.
   const auto table = ystar_ratios(r, "isrm", "fem_stca");
   if (!table.empty())

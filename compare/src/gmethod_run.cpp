@@ -31,9 +31,11 @@ std::vector<AeEvent> read_ae_events(const std::string& path)
   const auto t  = read_csv_table(path);
   const int  cs = require(t, {"step"}), cx = require(t, {"x_m"}), cy = require(t, {"y_m"}),
             cz = require(t, {"z_m"});
+  const int            ce = t.find_column({"energy_J"}); // optional
   std::vector<AeEvent> ev;
   for (std::size_t i = 0; i < t.rows.size(); ++i)
-    ev.push_back({static_cast<long>(t.at(i, cs)), t.at(i, cx), t.at(i, cy), t.at(i, cz)});
+    ev.push_back({static_cast<long>(t.at(i, cs)), t.at(i, cx), t.at(i, cy), t.at(i, cz),
+                  ce >= 0 ? t.at(i, ce) : 0.0});
   return ev;
 }
 

@@ -7,6 +7,7 @@
 #include "ccnbd/fem/contact.hpp"
 #include "ccnbd/fem/ystar.hpp"
 #include "ccnbd/meshes/ccnbd_mesh.hpp"
+#include "ystar_internal.hpp"
 
 #include <mpi.h>
 
@@ -23,6 +24,14 @@ namespace
 double seconds_since(std::chrono::steady_clock::time_point t0)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string fixed4(double v)
+{
+  std::ostringstream os;
+  os.precision(4);
+  os << std::fixed << v;
+  return os.str();
 }
 
 double seg_distance(const Point2& p, const Point2& a, const Point2& b)
@@ -81,11 +90,107 @@ std::pair<std::vector<Point2>, std::vector<Point2>> halves(const std::vector<Poi
   return {};
 }
 
+/// The second route's virtual extension (ystar_internal.hpp, MorphSpec) for the mesh's own front
+/// polyline: every node advances along its in-plane normal (oriented as the domain integral's
+/// advance direction at the nearest of its points), c = 1 everywhere, so G_morph is G_avg. An
+/// end on a symmetry plane advances in the plane; an end on the saw-cut edge or a disc face
+/// slides along that boundary (end_tangent), scaled so that its normal advance is 1.
+MorphSpec morph_spec(const meshes::MeshInfo& info,
+                     const FrontResult&      r,
+                     const FrontOptions&     fo,
+                     double                  delta,
+                     const EndTangent&       end_tangent)
+{
+  using V       = Vec3;
+  const auto& P = info.fronts[0];
+  const auto  sub = [](const V& a, const V& b) { return V{a[0] - b[0], a[1] - b[1], a[2] - b[2]}; };
+  const auto  dot = [](const V& a, const V& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  const auto  unit = [&](V a)
+  {
+    const double n = std::sqrt(dot(a, a));
+    return V{a[0] / n, a[1] / n, a[2] / n};
+  };
+  MorphSpec ms;
+  ms.front                  = P;
+  ms.ring                   = fo.rings.back();
+  ms.delta                  = delta;
+  ms.half_space             = fo.half_space;
+  ms.plane_normal           = fo.normal;
+  ms.slide_on_free_surfaces = true;
+  ms.edge_tangent           = end_tangent;
+  const std::size_t n       = P.size();
+  const double      tol     = 1e-6 * info.R;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const V t  = unit(sub(P[std::min(k + 1, n - 1)], P[k == 0 ? 0 : k - 1]));
+    const V& N = fo.normal;
+    V        d = unit({t[1] * N[2] - t[2] * N[1], t[2] * N[0] - t[0] * N[2], t[0] * N[1] - t[1] * N[0]});
+    std::size_t near = 0;
+    for (std::size_t i = 0; i < r.points.size(); ++i)
+      if (dot(sub(r.points[i].x, P[k]), sub(r.points[i].x, P[k])) <
+          dot(sub(r.points[near].x, P[k]), sub(r.points[near].x, P[k])))
+        near = i;
+    if (dot(d, r.points[near].d) < 0)
+      d = {-d[0], -d[1], -d[2]};
+    if (k == 0 || k + 1 == n)
+    {
+      const auto& end = k == 0 ? r.points.front() : r.points.back();
+      V           e   = d;
+      if (end.end_point && end_tangent)
+        e = end_tangent(P[k]); // along the saw-cut edge or the disc face
+      else if (!end.end_point)
+      {
+        // on a symmetry plane: advance in the plane
+        if (std::abs(P[k][2]) < tol)
+          e[2] = 0;
+        if (std::abs(P[k][0]) < tol)
+          e[0] = 0;
+      }
+      const double en = dot(e, d);
+      if (!(std::abs(en) > 1e-3))
+        throw GeometryError("front: the boundary at the front end (" + std::to_string(P[k][0] * 1e3) +
+                            ", " + std::to_string(P[k][2] * 1e3) +
+                            ") mm runs along the front, so it cannot advance there");
+      d = {e[0] / en, e[1] / en, e[2] / en};
+    }
+    ms.directions.push_back(d);
+  }
+  return ms;
+}
+
 double load_fraction(meshes::Model m)
 {
   return m == meshes::Model::eighth ? 0.25 : m == meshes::Model::quarter ? 0.5 : 1.0;
 }
 } // namespace
+
+Vec3 boundary_tangent(const meshes::ChevronGeometry& g, const Vec3& p)
+{
+  if (std::abs(std::abs(p[2]) - 0.5 * g.B) < 1e-6 * g.B)
+    return {1.0, 0.0, 0.0};
+  const double dz = 1e-6 * g.B, z = std::clamp(p[2], -0.5 * g.B + dz, 0.5 * g.B - dz);
+  const double dx = (g.notch_half_length(z + dz) - g.notch_half_length(z - dz)) / (2 * dz);
+  const double n  = std::hypot(dx, 1.0);
+  return {dx / n, 0.0, 1.0 / n};
+}
+
+bool on_saw_cut_edge(const meshes::ChevronGeometry& g, const Vec3& X)
+{
+  const double tol = 1e-4 * g.R;
+  return std::abs(X[1]) < tol && std::abs(X[2]) <= 0.5 * g.B + tol &&
+         std::abs(X[0] - g.notch_half_length(std::clamp(X[2], -0.5 * g.B, 0.5 * g.B))) < tol;
+}
+
+std::function<bool(const Vec3&, Vec3*)> saw_cut_edge_tangent(const meshes::ChevronGeometry& g)
+{
+  return [g](const Vec3& X, Vec3* e)
+  {
+    if (!on_saw_cut_edge(g, X))
+      return false;
+    *e = boundary_tangent(g, X);
+    return true;
+  };
+}
 
 ParameterSet curved_front_parameters()
 {
@@ -100,6 +205,23 @@ ParameterSet curved_front_parameters()
                  Range{0, 1, true, true},
                  "m",
                  "largest distance of the mirrored front (z -> -z) from the front for the 1/8 model");
+  p.declare_integer("front.morph_check",
+                    1,
+                    Range::closed(0, 1),
+                    "1: the second route to Y*_energy on every front: the same mesh morphed by "
+                    "+-delta along the front's in-plane normal, its ends sliding along the saw-cut "
+                    "edge (virtual crack extension); two more solves a front");
+  p.declare_real("front.morph_delta",
+                 0.02,
+                 Range{0, 1, false, true},
+                 "h_front",
+                 "virtual extension of the second route, in units of the front element size");
+  p.declare_real("front.morph_tolerance",
+                 0.005,
+                 Range{0, 1, false, true},
+                 "1",
+                 "largest |Y*_morph/Y*_domain - 1| (Y*_energy by the two routes) before the "
+                 "front is flagged energy_routes_disagree");
   p.declare_integer("front.min_points",
                     2,
                     Range::closed(2, 200),
@@ -116,7 +238,10 @@ FrontEvaluation evaluate_front(const meshes::MeshInfo& info,
                                int                     n_rings,
                                double                  ring_tolerance,
                                const SolverOptions&    so,
-                               int                     min_points)
+                               int                     min_points,
+                               double                  morph_delta,
+                               const EndTangent&       end_tangent,
+                               const OnEdge&           edge_slide)
 {
   const auto      t0 = std::chrono::steady_clock::now();
   FrontEvaluation e;
@@ -144,6 +269,14 @@ FrontEvaluation evaluate_front(const meshes::MeshInfo& info,
   fo.rings             = default_rings(ring_c, n_rings);
   fo.half_space        = info.model != meshes::Model::full;
   fo.ring_tolerance    = ring_tolerance;
+  if (edge_slide && end_tangent)
+    fo.edge_tangent = [&](const Vec3& X, Vec3* e)
+    {
+      if (!edge_slide(X))
+        return false;
+      *e = end_tangent(X);
+      return true;
+    };
   const auto        r  = domain_integrals(model, mat, fo);
   const std::size_t k0 = fo.rings.size() >= 3 ? 1 : 0;
   for (std::size_t k = k0; k < fo.rings.size(); ++k)
@@ -154,7 +287,17 @@ FrontEvaluation evaluate_front(const meshes::MeshInfo& info,
   e.any_rings_disagree     = r.any_rings_disagree;
   e.any_reaches_load_patch = r.any_reaches_load_patch;
   e.any_reaches_kerf       = r.any_reaches_kerf;
-  e.t_total                = seconds_since(t0);
+  if (morph_delta > 0)
+  {
+    const auto mr     = morph_energy_release(model, mat, load, so,
+                                         morph_spec(info, r, fo, morph_delta, end_tangent));
+    e.G_morph         = mr.G;
+    e.G_morph_ref     = e.int_J / e.length; // G_avg: all weights 1, as the morph's
+    e.t_morph         = mr.t_total;
+    e.morph_converged = mr.converged;
+    e.morph_moved     = mr.n_moved;
+  }
+  e.t_total = seconds_since(t0);
   return e;
 }
 
@@ -400,7 +543,14 @@ CurvedFrontResult curved_front_ystar(const CurvedFrontSetup&    c,
                           int(fp.integer("rings.n")),
                           fp.real("rings.tolerance"),
                           so,
-                          int(fp.integer("front.min_points")));
+                          int(fp.integer("front.min_points")),
+                          fp.integer("front.morph_check") == 1
+                            ? fp.real("front.morph_delta") * req.h_front
+                            : 0.0,
+                          [&g](const Vec3& p) { return boundary_tangent(g, p); },
+                          fp.integer("rings.edge_slide") == 1 ? OnEdge([&g](const Vec3& X)
+                                                                       { return on_saw_cut_edge(g, X); })
+                                                              : OnEdge());
   r.eval.t_mesh          = t_mesh;
   r.E_prime              = c.mat.plane_strain_modulus();
   r.patch_half_width     = c.b_load;
@@ -434,6 +584,25 @@ CurvedFrontResult curved_front_ystar(const CurvedFrontSetup&    c,
     r.flags.push_back("rings_disagree");
   if (!r.eval.stats.converged)
     r.flags.push_back("solver_not_converged");
+  if (r.eval.G_morph_ref > 0)
+  {
+    // the two routes to Y*_energy on the same mesh (docs/fem-curved.md, "Two routes")
+    r.morph_checked    = true;
+    r.Y_morph          = c.scale * std::sqrt(r.E_prime * std::max(r.eval.G_morph, 0.0));
+    r.Y_morph_ref      = r.Y_energy;
+    r.morph_difference = r.Y_morph / r.Y_energy - 1;
+    const double tol   = fp.real("front.morph_tolerance");
+    r.morph_tolerance  = tol;
+    if (std::abs(r.morph_difference) > tol)
+      r.flags.push_back("energy_routes_disagree: Y*_energy of the morphed mesh " +
+                        fixed4(r.Y_morph) + " differs by " +
+                        std::to_string(100 * r.morph_difference) +
+                        " % from the domain integral's " + fixed4(r.Y_energy) + " (tolerance " +
+                        std::to_string(100 * tol) +
+                        " %): the front's energy average is not resolved at this mesh");
+    if (!r.eval.morph_converged)
+      r.flags.push_back("solver_not_converged: a morphed solve");
+  }
   // J = (K_I^2 + K_II^2)/E' + K_III^2/(2 mu) >= 0 for any linear elastic crack: a negative J
   // is a solve or a domain that cannot be trusted (the unpinned C-35 DEM front gave 9 of 22)
   int n_negative = 0;
@@ -492,10 +661,27 @@ nlohmann::json to_json(const CurvedFrontResult& r)
                       {"Y_energy", r.Y_energy},
                       {"Y_mid", r.Y_mid},
                       {"Y_meanK", r.Y_meanK},
+                      {"second_route",
+                       r.morph_checked
+                         ? nlohmann::json{{"method",
+                                           "same mesh morphed by +-delta along the front's "
+                                           "in-plane normal, the ends sliding along the saw-cut "
+                                           "edge; G_avg = -dPi/dA with dA the swept area (Parks "
+                                           "1974)"},
+                                          {"G_morph_J_per_m2", r.eval.G_morph},
+                                          {"G_avg_domain_integral_J_per_m2", r.eval.G_morph_ref},
+                                          {"Y_energy_morph", r.Y_morph},
+                                          {"Y_energy_domain_integral", r.Y_morph_ref},
+                                          {"difference", r.morph_difference},
+                                          {"tolerance", r.morph_tolerance},
+                                          {"vertices_moved", r.eval.morph_moved},
+                                          {"wall_s", r.eval.t_morph}}
+                         : nlohmann::json()},
                       {"K_mean_Pa_sqrt_m", r.K_mean},
                       {"K_nonuniformity", r.K_nonuniformity},
                       {"G_avg_J_per_m2", r.G_avg},
                       {"front_length_model_m", r.length},
+                      {"strain_energy_model_J", r.eval.U_model},
                       {"P_N", r.P},
                       {"dofs", r.eval.stats.n_dofs},
                       {"iterations", r.eval.stats.iterations},

@@ -218,8 +218,11 @@ FrontResult domain_integrals(const ElasticModel& model, const Material& m, const
         }
   side = allreduce(side, MPI_SUM, dm.comm);
   for (std::size_t i = 0; i < np; ++i)
+  {
     if (side[i] > 0)
       fr[i].d = -fr[i].d;
+    res.points[i].d = {fr[i].d[0], fr[i].d[1], fr[i].d[2]};
+  }
 
   // ---- does the support of q (radius r_max around the tangent line, within the tent) contain
   // a face of the load patch or of the notch walls?
@@ -258,6 +261,9 @@ FrontResult domain_integrals(const ElasticModel& model, const Material& m, const
   std::vector<Tensor<2, 3>>        grad(nq);
   std::vector<double>              Jbar(np * nr, 0.0), Ibar(np * nr, 0.0);
   std::vector<double>              q(ns * nr);
+  std::vector<Tensor<1, 3>>        D(ns);        // each support point's advance per unit q
+  std::vector<bool>                on_edge(ns);  // on the saw-cut edge (FrontOptions::edge_tangent)
+  std::vector<Tensor<1, 3>>        edge_e(ns);
   std::vector<bool>                node_free(ns);
   std::vector<Tensor<2, 3>>        sigma(nq), G(nq);
   std::vector<double>              W(nq);
@@ -288,6 +294,19 @@ FrontResult domain_integrals(const ElasticModel& model, const Material& m, const
               node_free[a] = true;
       }
     bool fields_ready = false;
+    bool any_edge     = false;
+    for (unsigned int a = 0; a < ns; ++a)
+    {
+      on_edge[a] = false;
+      if (o.edge_tangent)
+      {
+        const Point<3>& X = fsp.quadrature_point(a);
+        Vec3            e{};
+        on_edge[a] = o.edge_tangent({X[0], X[1], X[2]}, &e);
+        edge_e[a]  = Tensor<1, 3>({e[0], e[1], e[2]});
+        any_edge |= on_edge[a];
+      }
+    }
     for (std::size_t i = 0; i < np; ++i)
     {
       const FrontFrame& F = fr[i];
@@ -320,6 +339,16 @@ FrontResult domain_integrals(const ElasticModel& model, const Material& m, const
       }
       if (!nonzero)
         continue;
+      for (unsigned int a = 0; a < ns; ++a)
+      {
+        D[a] = F.d;
+        if (on_edge[a])
+        {
+          const double en = edge_e[a] * F.d; // d is the front's in-plane normal here
+          if (std::abs(en) > 1e-3)
+            D[a] = edge_e[a] / en;
+        }
+      }
       if (!fields_ready)
       {
         fu.reinit(cell);
@@ -369,10 +398,27 @@ FrontResult domain_integrals(const ElasticModel& model, const Material& m, const
         for (std::size_t k = 0; k < nr; ++k)
         {
           Tensor<1, 3> gq;
+          Tensor<2, 3> gD; // grad of the virtual extension q D: gD[l][j] = d(q D_l)/dx_j
           for (unsigned int a = 0; a < ns; ++a)
             if (q[k * ns + a] != 0)
-              gq += q[k * ns + a] * fs.shape_grad(a, p);
-          Jbar[i * nr + k] += (sv * gq - W[p] * (F.d * gq)) * w;
+            {
+              const Tensor<1, 3> g = q[k * ns + a] * fs.shape_grad(a, p);
+              gq += g;
+              if (any_edge)
+                gD += outer_product(D[a], g);
+            }
+          if (any_edge)
+          {
+            // J = int (sigma_kj u_k,l - W delta_lj) (q D_l),j dV / int q ds
+            double t = -W[p] * trace(gD);
+            for (unsigned int kk = 0; kk < 3; ++kk)
+              for (unsigned int j = 0; j < 3; ++j)
+                for (unsigned int l = 0; l < 3; ++l)
+                  t += sigma[p][kk][j] * G[p][kk][l] * gD[l][j];
+            Jbar[i * nr + k] += t * w;
+          }
+          else
+            Jbar[i * nr + k] += (sv * gq - W[p] * (F.d * gq)) * w;
           Ibar[i * nr + k] += (Iglob * gq) * w;
         }
       }

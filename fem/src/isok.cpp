@@ -292,6 +292,8 @@ IsoKFront relax_iso_k(const IsoKProblem&         p,
 ParameterSet isok_parameters()
 {
   ParameterSet p = curved_front_parameters();
+  // the iterations need the K profile only: the second route (two more solves) is for single fronts
+  p.set("front.morph_check", "0", "isok_parameters");
   const IsoKOptions d;
   p.declare_real("isok.exponent", d.exponent, Range{0.5, 8, true, true}, "1",
                  "n: the front advances in proportion to (K/K_int)^n");

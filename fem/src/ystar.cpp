@@ -201,6 +201,8 @@ YstarResult compute_ystar(const Specimen&     s,
     fo.rings             = rings;
     fo.half_space        = info.model != meshes::Model::full;
     fo.ring_tolerance    = fp.real("rings.tolerance");
+    if (fp.integer("rings.edge_slide") == 1)
+      fo.edge_tangent = saw_cut_edge_tangent(g);
     const auto res       = domain_integrals(model, mat, fo);
     pt.front             = res.points;
     const std::size_t k0 = rings.size() >= 3 ? 1 : 0;
@@ -257,6 +259,8 @@ YstarResult compute_ystar(const Specimen&     s,
       ms.ring       = rings.back();
       ms.delta      = fp.real("ystar.morph_delta") * h_eff;
       ms.half_space = fo.half_space;
+      if (fo.edge_tangent) // the same extension as the domain integral's at the saw-cut edge
+        ms.edge_tangent = [&g](const Vec3& X) { return boundary_tangent(g, X); };
       const bool ends = fp.integer("ystar.morph_ends") == 1;
       double     cJw = 0, cw = 0;
       for (const auto& f : res.points)

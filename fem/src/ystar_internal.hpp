@@ -2,10 +2,13 @@
 // (ystar_gather.cpp) and the finite virtual crack extension by mesh morphing (ystar_morph.cpp).
 #pragma once
 
+#include "ccnbd/meshes/chevron_geometry.hpp"
+
 #include "ccnbd/fem/domain_integral.hpp"
 #include "ccnbd/fem/elasticity.hpp"
 #include "ccnbd/fem/ystar.hpp"
 
+#include <functional>
 #include <vector>
 
 namespace ccnbd::fem
@@ -25,6 +28,20 @@ struct MorphSpec
   std::vector<Vec3>   front;   ///< ordered front points in the model (the domain integral's) [m]
   std::vector<double> weights; ///< c_i per front point (empty: all 1)
   Vec3              direction{1, 0, 0}; ///< crack advance direction (unit, in the crack plane)
+  /// per front point: its advance per unit of q, in the crack plane: a curved front's in-plane
+  /// normal, and at an end on the saw-cut edge the edge's tangent scaled to a unit normal
+  /// component, so that the end slides along the edge. Between two points: their linear
+  /// interpolation at the nearest point of the polyline. Empty: `direction` everywhere. With
+  /// directions, dA is the area the polyline sweeps (each segment's mean advance on its normal).
+  std::vector<Vec3> directions;
+  Vec3              plane_normal{0, 1, 0}; ///< crack-plane normal (for the swept area)
+  /// false: vertices on free surfaces keep q = 0 (the straight-front check's q); true: they move
+  /// with the direction projected on the surface (a front that ends on a disc face)
+  bool slide_on_free_surfaces = false;
+  /// when set: the unit tangent of the saw-cut edge at a point on it; the edge's vertices off
+  /// the front (where crack-face and ligament faces meet) then slide along it, so that the
+  /// virtual extension changes the cracked area only behind the front
+  std::function<Vec3(const Vec3&)> edge_tangent;
   Ring              ring;              ///< support of q_r
   double            delta      = 0;    ///< extension [m]
   bool              half_space = true; ///< the crack plane bounds the model (G doubled)
@@ -41,6 +58,15 @@ struct MorphResult
   bool        converged  = false;
   double      t_total    = 0; ///< wall time of the two solves [s]
 };
+
+/// The line a front end advances along: on a disc face z = +-B/2 the face's trace in the crack
+/// plane (x), else the saw-cut edge x = notch_half_length(z) (unit tangent, central difference).
+Vec3 boundary_tangent(const meshes::ChevronGeometry& g, const Vec3& p);
+/// True for a point of the saw-cut edge: in the crack plane y = 0, at x = notch_half_length(z)
+/// within 1e-4 R (the P2 mid-edge points of the meshed arc lie on its chords, ~1e-6 m off).
+bool on_saw_cut_edge(const meshes::ChevronGeometry& g, const Vec3& X);
+/// FrontOptions::edge_tangent for the saw-cut edge of g (copies g).
+std::function<bool(const Vec3&, Vec3*)> saw_cut_edge_tangent(const meshes::ChevronGeometry& g);
 
 /// Finite virtual crack extension (Parks 1974, Int. J. Fract. 10, 487: the stiffness-derivative
 /// method; Hellen 1975; deLorenzi 1982, Int. J. Fract. 19, 183 shows it equals the domain

@@ -2,6 +2,7 @@
 // (ystar_internal.hpp): an independent global check of the front-integrated J of the domain
 // integral, free of the mesh-to-mesh noise of the compliance fit (docs/fem-ystar.md).
 #include "ccnbd/core/error.hpp"
+#include "ccnbd/meshes/mesh_contract.hpp"
 #include "model_impl.hpp"
 #include "ystar_internal.hpp"
 
@@ -16,8 +17,8 @@ using namespace dealii;
 namespace
 {
 /// q(X) of MorphSpec: q_r(distance from the polyline) times the tent combination inside the
-/// polyline's span, 0 beyond its ends.
-double morph_q(const MorphSpec& sp, const Point<3>& X)
+/// polyline's span, 0 beyond its ends; *dir gets the advance direction at the nearest point.
+double morph_q(const MorphSpec& sp, const Point<3>& X, Tensor<1, 3>* dir)
 {
   double best_r = std::numeric_limits<double>::max(), qt = 0;
   for (std::size_t k = 0; k + 1 < sp.front.size(); ++k)
@@ -39,6 +40,15 @@ double morph_q(const MorphSpec& sp, const Point<3>& X)
       const double c0 = sp.weights.empty() ? 1.0 : sp.weights[k];
       const double c1 = sp.weights.empty() ? 1.0 : sp.weights[k + 1];
       qt              = outside ? 0.0 : (1 - tc) * c0 + tc * c1;
+      if (!sp.directions.empty())
+      {
+        const auto&  d0 = sp.directions[k];
+        const auto&  d1 = sp.directions[k + 1];
+        Tensor<1, 3> d({(1 - tc) * d0[0] + tc * d1[0],
+                        (1 - tc) * d0[1] + tc * d1[1],
+                        (1 - tc) * d0[2] + tc * d1[2]});
+        *dir = d; // linear, not normalised: the end directions are scaled (MorphSpec)
+      }
     }
   }
   if (qt == 0)
@@ -47,6 +57,19 @@ double morph_q(const MorphSpec& sp, const Point<3>& X)
   return qt * (best_r <= R.r_in ? 1.0
                                 : (best_r >= R.r_out ? 0.0
                                                      : (R.r_out - best_r) / (R.r_out - R.r_in)));
+}
+double polyline_distance(const std::vector<Vec3>& f, const Point<3>& X)
+{
+  double best = std::numeric_limits<double>::max();
+  for (std::size_t k = 0; k + 1 < f.size(); ++k)
+  {
+    const Point<3>     A(f[k][0], f[k][1], f[k][2]);
+    const Tensor<1, 3> AB = Point<3>(f[k + 1][0], f[k + 1][1], f[k + 1][2]) - A;
+    const double       L2 = AB.norm_square();
+    const double       t  = L2 > 0 ? std::clamp(((X - A) * AB) / L2, 0.0, 1.0) : 0.0;
+    best                  = std::min(best, X.distance(A + t * AB));
+  }
+  return best;
 }
 } // namespace
 
@@ -66,17 +89,44 @@ MorphResult morph_energy_release(ElasticModel&        model,
                      "] m (valid: delta > 0, 0 <= r_in < r_out)");
   auto& tria = model.impl().tria;
   // vertices on free surfaces keep q = 0 (the q_t rule of the domain integral)
-  std::vector<bool> on_free(tria.n_vertices(), false);
+  // and vertices on a symmetry plane move in it (a curved front's interpolated direction may
+  // have a component across the plane near the front's end on it)
+  std::vector<bool> on_free(tria.n_vertices(), false), on_sym_x(tria.n_vertices(), false),
+    on_sym_z(tria.n_vertices(), false);
+  std::vector<Tensor<1, 3>> free_normal(tria.n_vertices()); // of one free face at the vertex
+  std::vector<bool> on_crack(tria.n_vertices(), false), on_ligament(tria.n_vertices(), false);
   for (const auto& cell : tria.active_cell_iterators())
     for (const auto f : cell->face_indices())
-      if (cell->face(f)->at_boundary() &&
-          std::find(sp.free_surface_ids.begin(),
-                    sp.free_surface_ids.end(),
-                    int(cell->face(f)->boundary_id())) != sp.free_surface_ids.end())
+      if (cell->face(f)->at_boundary())
+      {
+        const auto b    = cell->face(f)->boundary_id();
+        const bool free = std::find(sp.free_surface_ids.begin(),
+                                    sp.free_surface_ids.end(),
+                                    int(b)) != sp.free_surface_ids.end();
         for (unsigned int v = 0; v < cell->face(f)->n_vertices(); ++v)
-          on_free[cell->face(f)->vertex_index(v)] = true;
+        {
+          const auto i = cell->face(f)->vertex_index(v);
+          on_free[i]   = on_free[i] || free;
+          if (free && sp.slide_on_free_surfaces)
+          {
+            const auto   fc = cell->face(f);
+            Tensor<1, 3> nf = cross_product_3d(fc->vertex(1) - fc->vertex(0),
+                                               fc->vertex(2) - fc->vertex(0));
+            free_normal[i]  = nf / nf.norm();
+          }
+          on_sym_x[i]  = on_sym_x[i] || b == meshes::symmetry_x;
+          on_sym_z[i]  = on_sym_z[i] || b == meshes::symmetry_z;
+          on_crack[i]    = on_crack[i] || b == meshes::crack_face;
+          on_ligament[i] = on_ligament[i] || b == meshes::ligament;
+        }
+      }
+  if (!sp.directions.empty() && sp.directions.size() != sp.front.size())
+    throw InputError("morph check: " + std::to_string(sp.directions.size()) + " directions for " +
+                     std::to_string(sp.front.size()) + " front points");
+  const Tensor<1, 3> d_fixed({sp.direction[0], sp.direction[1], sp.direction[2]});
   const std::vector<Point<3>> X0 = tria.get_vertices();
   std::vector<double>         q(X0.size(), 0.0);
+  std::vector<Tensor<1, 3>>   dq(X0.size(), d_fixed);
   std::vector<bool>           used(X0.size(), false);
   MorphResult                 res;
   for (const auto& cell : tria.active_cell_iterators())
@@ -86,10 +136,22 @@ MorphResult morph_energy_release(ElasticModel&        model,
       if (used[i])
         continue;
       used[i] = true;
-      q[i]    = on_free[i] ? 0.0 : morph_q(sp, X0[i]);
+      q[i]    = on_free[i] && !sp.slide_on_free_surfaces ? 0.0 : morph_q(sp, X0[i], &dq[i]);
+      if (on_free[i] && sp.slide_on_free_surfaces)
+        dq[i] -= (dq[i] * free_normal[i]) * free_normal[i];
+      if (q[i] > 0 && sp.edge_tangent && on_crack[i] && on_ligament[i] &&
+          polyline_distance(sp.front, X0[i]) > 1e-9 * sp.ring.r_out)
+      {
+        const Vec3         e3 = sp.edge_tangent({X0[i][0], X0[i][1], X0[i][2]});
+        const Tensor<1, 3> e({e3[0], e3[1], e3[2]});
+        dq[i] = (dq[i] * e) * e; // a saw-cut edge vertex off the front slides along the edge
+      }
+      if (on_sym_x[i])
+        dq[i][0] = 0;
+      if (on_sym_z[i])
+        dq[i][2] = 0;
       res.n_moved += q[i] > 0 ? 1 : 0;
     }
-  const Tensor<1, 3> d({sp.direction[0], sp.direction[1], sp.direction[2]});
   const auto         place = [&](double shift)
   {
     std::vector<bool> done(X0.size(), false);
@@ -100,22 +162,37 @@ MorphResult morph_energy_release(ElasticModel&        model,
         if (done[i])
           continue;
         done[i]          = true;
-        cell->vertex(v) = X0[i] + shift * q[i] * d;
+        cell->vertex(v) = X0[i] + shift * q[i] * dq[i];
       }
   };
   if (!sp.weights.empty() && sp.weights.size() != sp.front.size())
     throw InputError("morph check: " + std::to_string(sp.weights.size()) + " weights for " +
                      std::to_string(sp.front.size()) + " front points");
-  // int q ds along the front = sum_i c_i w_i (tent integrals w_i = half the adjacent segments)
-  double int_q = 0;
+  // int q ds along the front = sum_i c_i w_i (tent integrals w_i = half the adjacent segments);
+  // with directions, the area the polyline sweeps: per segment its length times the mean of its
+  // two nodes' advance c d projected on the segment's in-plane normal (first order in delta)
+  double       int_q = 0;
+  const Tensor<1, 3> N({sp.plane_normal[0], sp.plane_normal[1], sp.plane_normal[2]});
   for (std::size_t k = 0; k + 1 < sp.front.size(); ++k)
   {
-    const double seg = std::sqrt(std::pow(sp.front[k + 1][0] - sp.front[k][0], 2) +
-                                 std::pow(sp.front[k + 1][1] - sp.front[k][1], 2) +
-                                 std::pow(sp.front[k + 1][2] - sp.front[k][2], 2));
+    const Tensor<1, 3> e({sp.front[k + 1][0] - sp.front[k][0],
+                          sp.front[k + 1][1] - sp.front[k][1],
+                          sp.front[k + 1][2] - sp.front[k][2]});
+    const double       seg = e.norm();
     const double c0  = sp.weights.empty() ? 1.0 : sp.weights[k];
     const double c1  = sp.weights.empty() ? 1.0 : sp.weights[k + 1];
-    int_q += 0.5 * seg * (c0 + c1);
+    if (sp.directions.empty())
+    {
+      int_q += 0.5 * seg * (c0 + c1);
+      continue;
+    }
+    const auto&        a = sp.directions[k];
+    const auto&        b = sp.directions[k + 1];
+    const Tensor<1, 3> u({0.5 * (c0 * a[0] + c1 * b[0]),
+                          0.5 * (c0 * a[1] + c1 * b[1]),
+                          0.5 * (c0 * a[2] + c1 * b[2])});
+    const Tensor<1, 3> n = cross_product_3d(e, N);
+    int_q += std::abs(u * n); // |e x N| = seg for N normal to the segment
   }
   if (!(int_q > 0))
     throw InputError("morph check: the weights give int q ds = 0 (valid: some c_i > 0)");

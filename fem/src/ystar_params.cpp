@@ -122,6 +122,14 @@ ParameterSet ystar_parameters()
                  Range{0.2, 10, true, true},
                  "1",
                  "ring k: r_out = (k + 1) c, r_in = r_out/3 with c = size_over_h * h_front");
+  p.declare_integer("rings.edge_slide",
+                    1,
+                    Range::closed(0, 1),
+                    "1: where a q-domain meets the saw-cut edge, its virtual extension slides along "
+                    "the edge (unit advance normal to the front), so that the cracked area grows "
+                    "only behind the front; 0: the edge moves with the front's normal, the rule "
+                    "before issue 26, which biases the front-end J (docs/fem-curved.md, \"Two "
+                    "routes\")");
   p.declare_real("rings.tolerance",
                  0.02,
                  Range{0, 1, false, true},

@@ -154,12 +154,18 @@ TEST(IsoK, ShiftToAreaAndResampleKeepTheEnds)
 // The CCNBD iteration (1/8 model, C-8) on the coarse mesh: from the straight front at alpha 0.5
 // it must reach 1 % (max |K_fit/K_int - 1| over the interior points) within 5 solves, keeping
 // the area and a front that is a graph x(z) (nodes moved along x: no folds, no waves).
-// Measured 2026-12-14 at the default level: 4 solves per area (docs/fem-curved.md).
+// Measured 2026-12-14 at the default level: 4 solves per area (docs/fem-curved.md). The mesh is
+// h_front 0.8 mm: on the 1.2 mm test mesh the model front (5.2 mm) is shorter than the outer
+// ring, and since the q-domains slide along the saw-cut edge (rings.edge_slide, issue 26) its
+// end-point J no longer carries the old bias that let the iteration settle there: it stalls at
+// 2.2 % (measured 2026-12-22; 5 solves to 1 % at 0.8 mm, 4 at the default 0.5 mm).
 TEST(IsoK, CcnbdFrontConvergesToOnePercentAtOneArea)
 {
-  const auto s     = test::dazhou_specimen("C-8");
+  const auto s    = test::dazhou_specimen("C-8");
+  auto       mesh = test::coarse_mesh();
+  mesh.set("mesh.h_front", "0.8e-3");
   const auto setup = fem::curved_front_setup(
-      s, fem::isok_parameters(), test::coarse_mesh(), test::workdir("isok", "ccnbd"));
+      s, fem::isok_parameters(), mesh, test::workdir("isok", "ccnbd"));
   fem::IsoKOptions o;
   o.max_iterations = 5;
   o.tolerance      = 0.01;

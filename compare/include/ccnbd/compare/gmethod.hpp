@@ -19,6 +19,7 @@ struct AeEvent
 {
   long   step = 0;
   double x = 0, y = 0, z = 0; ///< position of the broken bond's midpoint [m]
+  double energy = 0;          ///< strain energy the bond held when it broke [J] (0: not given)
 };
 
 /// The outline rule (docs/gmethod.md). The thickness is cut into `slices` slices; in each slice

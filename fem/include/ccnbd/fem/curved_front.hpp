@@ -20,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -38,11 +39,27 @@ struct FrontEvaluation
   SolveStats                    stats;
   double                        U_model = 0, t_mesh = 0, t_total = 0;
   bool any_rings_disagree = false, any_reaches_load_patch = false, any_reaches_kerf = false;
+  /// The second route (morph_delta > 0): the same mesh's vertices moved by +-delta q(X) d(X)
+  /// along the front's own in-plane normal d, its ends sliding along the saw-cut edge (a finite
+  /// virtual crack extension, Parks 1974; q = 1 along the whole front), G_morph = -dPi/dA
+  /// with dA the swept area; G_morph_ref = G_avg of the domain integral (int J ds / L).
+  double      G_morph = 0, G_morph_ref = 0, t_morph = 0;
+  bool        morph_converged = true;
+  std::size_t morph_moved     = 0;
 };
+
+/// Unit tangent, in the crack plane, of the boundary that a front end at the given point lies on
+/// (the saw-cut edge, or a disc face past a1): the line along which the end advances.
+using EndTangent = std::function<Vec3(const Vec3&)>;
+/// True for a point on the saw-cut edge (where the notch meets the uncut ligament).
+using OnEdge = std::function<bool(const Vec3&)>;
 
 /// Solves the mesh `info` (already written) under `load` and evaluates the domain integrals at
 /// front_point_count(L, h) points of its front polyline, rings default_rings(ring_c, n_rings).
 /// J averaged over the rings as in ystar.cpp (ring 1 left out when there are >= 3).
+/// morph_delta > 0 [m] adds the second route (FrontEvaluation::G_morph): two more solves; the
+/// front's ends slide along end_tangent (empty: they advance along the front's normal). With
+/// edge_slide, the domain integral's extension also slides along the edge (FrontOptions).
 FrontEvaluation evaluate_front(const meshes::MeshInfo& info,
                                const Material&         mat,
                                const Load&             load,
@@ -51,7 +68,10 @@ FrontEvaluation evaluate_front(const meshes::MeshInfo& info,
                                int                     n_rings,
                                double                  ring_tolerance,
                                const SolverOptions&    so,
-                               int                     min_points = 2);
+                               int                     min_points  = 2,
+                               double                  morph_delta = 0,
+                               const EndTangent&       end_tangent = {},
+                               const OnEdge&           edge_slide  = {});
 
 struct CurvedFrontResult
 {
@@ -65,6 +85,10 @@ struct CurvedFrontResult
   double              alpha_equivalent = 0; ///< straight front with the same area: a/R
   double              P = 0, E_prime = 0, patch_half_width = 0;
   double              Y_energy = 0, Y_mid = 0, Y_meanK = 0;
+  /// The two routes (front.morph_check): Y*_energy of the morph, scale sqrt(E' G_morph), and
+  /// of the domain integral (Y_energy); morph_difference = G_morph/G_avg - 1.
+  double              Y_morph = 0, Y_morph_ref = 0, morph_difference = 0, morph_tolerance = 0;
+  bool                morph_checked = false;
   double              K_mean = 0;          ///< K from G_avg at load P [Pa m^0.5]
   double              K_nonuniformity = 0; ///< max |K_J/K_mean - 1| over non-end points [1]
   double              G_avg = 0, length = 0; ///< [J/m^2], model front length [m]

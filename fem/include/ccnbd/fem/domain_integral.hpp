@@ -17,6 +17,7 @@
 #include "ccnbd/fem/elasticity.hpp"
 
 #include <array>
+#include <functional>
 #include <vector>
 
 namespace ccnbd::fem
@@ -36,11 +37,19 @@ struct FrontOptions
   std::vector<Ring> rings;                      ///< one J and K_I per ring; ring 1 is the innermost
   std::vector<int>  free_surface_ids{1, 2, 14}; ///< boundaries that may intersect the front
   double            ring_tolerance = 0.01;      ///< relative spread of the rings that is flagged
+  /// When set: the unit tangent of the saw-cut edge (where the notch meets the uncut ligament
+  /// in the crack plane) at a point on it, and false for a point off it. The virtual extension
+  /// of every point then slides along the edge at the edge's support points, with a unit
+  /// advance normal to the front (D = e/(e.n)), instead of moving them across it: the cracked
+  /// area changes only behind the front, as in the morph (docs/fem-curved.md "Two routes").
+  /// Empty: every support point advances along d_i (the STCA sweep's rule).
+  std::function<bool(const Vec3&, Vec3*)> edge_tangent;
 };
 
 struct FrontPointResult
 {
   Vec3                x{};
+  Vec3                d{};                    ///< advance direction (unit, away from the crack)
   double              s      = 0;             ///< arc length from the first point [m]
   double              weight = 0;             ///< int q ds = (L_back + L_fwd)/2 [m]
   std::vector<double> J, K_I;                 ///< per ring [J/m^2], [Pa m^0.5]
