@@ -9,6 +9,7 @@ element sizes, on C-8:
   straight  x = a_eq, the straight front of the same cracked area (the STCA at equal area)
 
 Usage: scripts/curved-front-routes.py [BUILD_DIR] [OUT_CSV]   (about 6 min on 2 cores)
+       scripts/curved-front-routes.py --summary [CSV]           (the summary of a finished CSV)
 """
 import csv, json, math, os, subprocess, sys, tempfile
 
@@ -36,6 +37,27 @@ def run(front, name, h_mm, slide):
                    check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     return json.load(open(os.path.join(out, "front_ystar.json")))
 
+
+def summary(rows):
+    """Per front element size: the curvature ratio Y*(parabola)/Y*(straight, same area) - 1 by
+    each route (edge rule on), and the routes' difference on each front."""
+    for h in sizes_mm:
+        get = lambda front, key: [float(x[key]) for x in rows if x["front"] == front and
+                                  abs(float(x["h_front_m"]) - h * 1e-3) < 1e-9 and
+                                  int(x["edge_slide"]) == 1][0]
+        p_d, p_m = get("parabola", "Y_energy_domain_integral"), get("parabola", "Y_energy_morph")
+        s_d, s_m = (get("straight_equal_area", "Y_energy_domain_integral"),
+                    get("straight_equal_area", "Y_energy_morph"))
+        print("h %.3f mm: parabola / straight - 1: domain integral %+.2f %%, morph %+.2f %%; "
+              "routes differ by %+.2f %% (parabola), %+.2f %% (straight)" % (
+                  h, 100 * (p_d / s_d - 1), 100 * (p_m / s_m - 1), 100 * (p_m / p_d - 1),
+                  100 * (s_m / s_d - 1)))
+
+
+if len(sys.argv) > 1 and sys.argv[1] == "--summary":  # of an existing CSV
+    with open(sys.argv[2] if len(sys.argv) > 2 else out_csv.replace("--summary", "")) as f:
+        summary(list(csv.DictReader(l for l in f if not l.startswith("#"))))
+    sys.exit(0)
 
 parabola = os.path.join(work, "parabola.csv")
 write_front(parabola, [(23 - 0.15 * (0.2 * i) ** 2, 0.2 * i) for i in range(81)])
@@ -73,11 +95,4 @@ with open(tmp, "w", newline="") as f:
     w.writerows(rows)
 os.replace(tmp, out_csv)
 
-# Richardson-type extrapolation in sqrt(h) (the corner where the front meets the saw-cut edge)
-# from the two finest sizes, per front and route (edge_slide 1)
-for name in ("parabola", "straight_equal_area"):
-    for key in ("Y_energy_domain_integral", "Y_energy_morph"):
-        r = [x for x in rows if x["front"] == name and x["edge_slide"] == 1]
-        (h1, y1), (h2, y2) = [(x["h_front_m"], x[key]) for x in r[-2:]]
-        c = (y1 - y2) / (math.sqrt(h1) - math.sqrt(h2))
-        print("%s %s: finest %.4f, extrapolated (sqrt h) %.4f" % (name, key, y2, y2 - c * math.sqrt(h2)))
+summary(rows)

@@ -394,6 +394,19 @@ FrontResult domain_integrals(const ElasticModel& model, const Material& m, const
           Ivec[j] = t - (j == 0 ? se : 0.0);
         }
         const Tensor<1, 3> Iglob = transpose(Rot) * Ivec;
+        // with the edge rule the extension's direction varies: the interaction integrand for
+        // every direction l of it, M_lj = sigma_aj u^aux_a,l + sigma^aux_aj u_a,l - (sigma^aux:eps)
+        // delta_lj (local frame), contracted with the local gradient of q D
+        Tensor<2, 3> M;
+        if (any_edge)
+          for (unsigned int l = 0; l < 3; ++l)
+            for (unsigned int j = 0; j < 3; ++j)
+            {
+              double t = 0;
+              for (unsigned int a = 0; a < 3; ++a)
+                t += sL[a][j] * aux.du[a][l] + aux.sigma[a][j] * GL[a][l];
+              M[l][j] = t - (l == j ? se : 0.0);
+            }
         const double       w     = fu.JxW(p);
         for (std::size_t k = 0; k < nr; ++k)
         {
@@ -416,10 +429,14 @@ FrontResult domain_integrals(const ElasticModel& model, const Material& m, const
                 for (unsigned int l = 0; l < 3; ++l)
                   t += sigma[p][kk][j] * G[p][kk][l] * gD[l][j];
             Jbar[i * nr + k] += t * w;
+            const Tensor<2, 3> gDL = Rot * gD * transpose(Rot);
+            Ibar[i * nr + k] += scalar_product(M, gDL) * w;
           }
           else
+          {
             Jbar[i * nr + k] += (sv * gq - W[p] * (F.d * gq)) * w;
-          Ibar[i * nr + k] += (Iglob * gq) * w;
+            Ibar[i * nr + k] += (Iglob * gq) * w;
+          }
         }
       }
     }

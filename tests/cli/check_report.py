@@ -5,7 +5,9 @@ table shows the K_IC of results.json (3 decimals, MPa m^0.5) or 'not computed: <
 every figure of results.json has its SVG and CSV or a reason. Usage: check_report.py DIR
 check_report.py --same DIR1 DIR2: the two reports' cells (computed, K_IC, Y*, reason, flags)
 are identical (e.g. --jobs 1 against --jobs 2).
-check_report.py --seeds N DIR: every computed G-method cell holds N seeds in results.json, its
+check_report.py --seeds N DIR: every computed G-method cell holds N seeds in results.json (each
+with its measured parts; where fem_curved ran, the consistency check over the N seeds and the
+second route on the DEM front), its
 K_IC is their mean, its 95 % interval is there and positive (and in the table), and its Fig. 7
 data file holds the G the method used (gmethod.json of the figures' seed)."""
 import csv
@@ -179,6 +181,25 @@ def seeds(n, d):
         g_fig = {float(r["G_used_J_per_m2"]) for r in rows}
         if len(g_fig) != 1 or abs(g_fig.pop() - g_used) > 1e-6 * abs(g_used):
             fail.append("%s: Fig. 7 data hold G %s, the method used %r" % (name, g_fig, g_used))
+        # issue 26, item 5: every seed carries its measured parts
+        for x in det["seeds"]:
+            p = x.get("parts")
+            if not isinstance(p, dict) or not 0 <= p.get("off_plane_energy_fraction", -1) <= 1 \
+                    or p.get("events", 0) <= 0 or not x.get("peak_alpha_equivalent", 0) > 0:
+                fail.append("%s seed %s: no measured parts %r" % (name, x.get("seed"), p))
+        # and, where the curved-front stage ran, the consistency check over every seed
+        cf = s["methods"].get("fem_curved")
+        if cf and cf["computed"]:
+            cs = cf["details"].get("consistency_over_seeds")
+            if not isinstance(cs, dict) or cs.get("n_seeds") != n or \
+                    len(cs.get("per_seed", [])) != n or not cs.get("half_width_95", 0) > 0:
+                fail.append("%s: consistency over seeds %r" % (name, cs))
+            sr = cf["details"].get("second_route")
+            if not isinstance(sr, dict) or not sr.get("Y_energy_morph", 0) > 0:
+                fail.append("%s: no second route on the DEM front %r" % (name, sr))
+            flagged = any(f.startswith("energy_routes_disagree") for f in cf["details"]["flags"])
+            if flagged != (abs(sr["difference"]) > sr["tolerance"]):
+                fail.append("%s: routes differ by %r, flagged %r" % (name, sr["difference"], flagged))
     for x in fail:
         print("check_report: " + x)
     if fail or not cells:

@@ -95,10 +95,11 @@ ccnbd_cli_test(report_bad_isok_set RC 2 OUT "--isok-set.*isok.nodes"
 # The G-method stage over packing seeds: two seeds of the coarsest C-8 scene (1.9 mm particles,
 # about 10 s a run) with the scene's own micro-parameters; each cell is the seeds' mean with its
 # 95 % interval, results.json keeps every seed, Fig. 7's data hold the G used (check_report.py
-# --seeds).
-ccnbd_cli_test(report_gmethod_seeds RC 0 OUT "stage 1/1: g_method on C-8: K_IC [0-9.]+ MPa.*wrote"
+# --seeds), with the FEM stages so that the consistency check runs over both seeds with its parts
+# and the second route on the DEM front.
+ccnbd_cli_test(report_gmethod_seeds RC 0 OUT "g_method on C-8: K_IC [0-9.]+ MPa.*fem_curved on C-8.*wrote"
                CMD report --specimens ${report_fx}/c8.csv --reference ${data}/reference-kic.csv
-                   --methods g_method --dem-scene ${data}/scenes/ccnbd-c8-level0.toml
+                   --methods fem_stca,g_method,fem_curved --dem-scene ${data}/scenes/ccnbd-c8-level0.toml
                    --dem-material none --dem-seeds 2 --jobs 1 --threads 2 --no-png
                    --out ${work}/report_gmethod_seeds/out)
 set_tests_properties(cli.report_gmethod_seeds PROPERTIES FIXTURES_SETUP report_gmethod_seeds)
