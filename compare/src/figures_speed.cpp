@@ -4,6 +4,7 @@
 #include "ccnbd/compare/figures.hpp"
 
 #include "figures_util.hpp"
+#include "ccnbd/compare/stats.hpp"
 
 #include "ccnbd/compare/gmethod_study.hpp"
 #include "ccnbd/core/csv.hpp"
@@ -11,6 +12,7 @@
 #include "ccnbd/core/svg_plot.hpp"
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <sstream>
 
@@ -152,6 +154,69 @@ Figure fem_convergence_figure(const std::string& csv_path)
                         "FEM convergence study", fem_how);
 }
 
+std::string dem_resolution_statement(const std::string& path, double r2_floor)
+{
+  if (path.empty())
+    return "";
+  const auto         s = study_levels_of(path);
+  std::ostringstream os;
+  const auto&        F = s.levels[s.finest];
+  // the convergence rule of the study
+  if (s.cheapest >= 0 && s.cheapest != s.finest)
+    os << "The cheapest level within " << fmt(100 * s.tolerance, 0) << " % of the finest at 2 "
+       << "standard errors is " << s.levels[s.cheapest].level << ": the DEM K_IC converges. ";
+  else
+    os << "No coarser level is within " << fmt(100 * s.tolerance, 0) << " % of the finest ("
+       << F.level << ", " << F.runs << " run" << (F.runs == 1 ? "" : "s") << ", "
+       << fmt(1e3 * F.radius_mean, 2) << " mm) at 2 standard errors"
+       << (F.runs < 2 ? " (with one run there, no standard error is known)" : "")
+       << ": convergence is not shown. ";
+  // the exponent over the runs of the levels where the G-method holds
+  const auto t = read_csv_table(path);
+  if (t.find_column({"kic_plane_strain_Pa_sqrt_m"}) < 0 || t.find_column({"r2_min"}) < 0)
+    return os.str();
+  const auto lc = t.column("level"), kc = t.column("kic_plane_strain_Pa_sqrt_m"),
+             rc = t.column("radius_mean_m"), qc = t.column("r2_min");
+  std::map<std::string, double> worst;
+  for (std::size_t i = 0; i < t.rows.size(); ++i)
+  {
+    const auto it = worst.find(t.text[i][lc]);
+    worst[t.text[i][lc]] = it == worst.end() ? t.at(i, qc) : std::min(it->second, t.at(i, qc));
+  }
+  std::vector<double> x, y;
+  std::string         left_out;
+  for (const auto& [lv, q] : worst)
+    if (q < r2_floor)
+      left_out += (left_out.empty() ? "" : ", ") + lv;
+  for (std::size_t i = 0; i < t.rows.size(); ++i)
+    if (worst[t.text[i][lc]] >= r2_floor && t.at(i, kc) > 0 && t.at(i, rc) > 0)
+      x.push_back(std::log(t.at(i, rc))), y.push_back(std::log(t.at(i, kc)));
+  const std::size_t n = x.size();
+  if (n < 3)
+    return os.str();
+  const auto   fit = linear_fit(x, y);
+  double       mx = 0, sxx = 0;
+  for (double v : x)
+    mx += v / n;
+  for (double v : x)
+    sxx += (v - mx) * (v - mx);
+  if (!(sxx > 0))
+    return os.str();
+  const double se = std::sqrt(fit.variance / sxx);
+  const double hw = student_t_quantile(0.975, double(n) - 2) * se;
+  const bool   resolved = std::abs(fit.slope) > hw;
+  os << "K_IC against the particle radius, least squares over " << n << " runs"
+     << (left_out.empty() ? "" : " (left out, a regression group with R^2 < " + fmt(r2_floor, 2) +
+                                     ": " + left_out + ")")
+     << ": K_IC ~ r^" << fmt(fit.slope, 2) << " +- " << fmt(hw, 2) << " (95 %), "
+     << (resolved ? "a resolved dependence on the particle size: the DEM K_IC is a property of "
+                    "the model's resolution as much as of the material"
+                  : "no resolved dependence on the particle size: within the seeds' scatter the "
+                    "DEM K_IC is a property of the material the study used, not of the particle size")
+     << ".";
+  return os.str();
+}
+
 // Issue 6, "speed and accuracy side by side": K_IC of each level (mean +- SD over its seeds)
 // against its mean wall time per run, with the finest level's band (its mean +- SD; +- the
 // study's tolerance when it has one run).
@@ -163,79 +228,94 @@ Figure dem_resolution_figure(const std::string&                                 
     return not_computed(id, title, std::string("no DEM resolution study given (") + dem_how + ")");
   const auto  s = study_levels_of(csv_path);
   const auto& F = s.levels[s.finest];
+  // each level's 95 % interval of the mean over its seeds (t, n - 1 dof); none for one run
+  const auto half95 = [](const auto& L)
+  {
+    return L.runs >= 2 && L.kic_sd > 0
+             ? student_t_quantile(0.975, L.runs - 1.0) * L.kic_sd / std::sqrt(double(L.runs))
+             : 0.0;
+  };
   svg::Plot   p;
-  p.title  = "G-method K_IC against wall time per run, by DEM resolution level";
+  p.title  = "G-method K_IC against wall time per run, by DEM resolution level (log axes)";
   p.xlabel = "wall time per run [s]";
   p.ylabel = "K_IC, plane strain [MPa m^0.5]";
   p.width  = 900;
-  p.xmin   = 0;
+  p.log_x = p.log_y = true;
   std::ostringstream csv;
   csv << "level,radius_mean_m,runs,wall_mean_s,kic_mean_Pa_sqrt_m,kic_sd_Pa_sqrt_m,"
-         "kic_rel_to_finest\n";
-  svg::Series pts{"levels, mean +- SD", {}, {}, svg::Series::Style::line_points};
+         "kic_half_width95_Pa_sqrt_m,kic_rel_to_finest\n";
+  svg::Series pts{"levels, mean +- 95 % interval", {}, {}, svg::Series::Style::line_points};
   pts.color   = "#1f77b4";
-  double xmax = 0;
+  double xmax = 0, xmin = 1e300;
   for (const auto& L : s.levels)
   {
+    const double hw = half95(L);
     csv << L.level << "," << g9(L.radius_mean) << "," << L.runs << "," << g9(L.wall_mean) << ","
-        << g9(L.kic_mean) << "," << g9(L.kic_sd) << "," << g9(L.kic_rel_to_finest) << "\n";
+        << g9(L.kic_mean) << "," << g9(L.kic_sd) << "," << g9(hw) << ","
+        << g9(L.kic_rel_to_finest) << "\n";
     pts.x.push_back(L.wall_mean), pts.y.push_back(L.kic_mean / 1e6);
     xmax = std::max(xmax, L.wall_mean);
-    if (L.kic_sd > 0)
+    xmin = std::min(xmin, L.wall_mean);
+    if (hw > 0)
     {
       svg::Series bar{"", {L.wall_mean, L.wall_mean},
-                      {(L.kic_mean - L.kic_sd) / 1e6, (L.kic_mean + L.kic_sd) / 1e6},
+                      {(L.kic_mean - hw) / 1e6, (L.kic_mean + hw) / 1e6},
                       svg::Series::Style::line};
       bar.color = "#444444";
       p.series.push_back(bar);
     }
   }
   p.series.push_back(pts);
-  const bool   sd_band = F.kic_sd > 0;
-  const double half    = sd_band ? F.kic_sd : s.tolerance * F.kic_mean;
+  const double      fhw     = half95(F);
+  const bool        iv_band = fhw > 0;
+  const double      half    = iv_band ? fhw : s.tolerance * F.kic_mean;
   const std::string band_label =
       "finest level " + F.level + ": " + fmt(F.kic_mean / 1e6, 3) + " +- " + fmt(half / 1e6, 3) +
-      (sd_band ? " (SD)" : " (" + fmt(100 * s.tolerance, 0) + " %; one run, no SD)");
+      (iv_band ? " (95 %)" : " (" + fmt(100 * s.tolerance, 0) + " %; one run, no interval)");
+  p.xmin = xmin / 1.3;
+  p.xmax = xmax * 1.3;
   for (double sign : {-1.0, 1.0})
   {
-    svg::Series b{sign < 0 ? (sd_band ? "finest, +- SD" : "finest, +- " + fmt(100 * s.tolerance, 0) + " %")
-                           : "", {0, 1.05 * std::max(xmax, 1e-9)},
+    svg::Series b{sign < 0 ? (iv_band ? "finest, +- 95 %" : "finest, +- " + fmt(100 * s.tolerance, 0) + " %")
+                           : "", {*p.xmin, *p.xmax},
                   {(F.kic_mean + sign * half) / 1e6, (F.kic_mean + sign * half) / 1e6},
                   svg::Series::Style::line};
     b.dashed = true;
     b.color  = "#aa3333";
     p.series.push_back(b);
   }
-  p.xmax = 1.05 * std::max(xmax, 1e-9);
   // The same levels against the particle radius, with the reference values.
   svg::Plot q;
-  q.title  = "G-method K_IC against the mean particle radius";
+  q.title  = "G-method K_IC against the mean particle radius (log axes)";
   q.xlabel = "mean particle radius [mm]";
   q.ylabel = p.ylabel;
   q.width  = p.width;
-  q.xmin   = 0;
-  svg::Series rp{"levels, mean +- SD", {}, {}, svg::Series::Style::line_points};
+  q.log_x = q.log_y = true;
+  svg::Series rp{"levels, mean +- 95 % interval", {}, {}, svg::Series::Style::line_points};
   rp.color    = pts.color;
-  double rmax = 0;
+  double rmax = 0, rmin = 1e300;
   for (const auto& L : s.levels)
   {
+    const double hw = half95(L);
     rp.x.push_back(1e3 * L.radius_mean), rp.y.push_back(L.kic_mean / 1e6);
     rmax = std::max(rmax, 1e3 * L.radius_mean);
-    if (L.kic_sd > 0)
+    rmin = std::min(rmin, 1e3 * L.radius_mean);
+    if (hw > 0)
     {
       svg::Series bar{"", {1e3 * L.radius_mean, 1e3 * L.radius_mean},
-                      {(L.kic_mean - L.kic_sd) / 1e6, (L.kic_mean + L.kic_sd) / 1e6},
+                      {(L.kic_mean - hw) / 1e6, (L.kic_mean + hw) / 1e6},
                       svg::Series::Style::line};
       bar.color = "#444444";
       q.series.push_back(bar);
     }
   }
   q.series.push_back(rp);
-  q.xmax = 1.05 * std::max(rmax, 1e-9);
+  q.xmin = rmin / 1.3;
+  q.xmax = rmax * 1.3;
   for (std::size_t k = 0; k < reference_lines.size(); ++k)
   {
     svg::Series l{reference_lines[k].second + " " + fmt(reference_lines[k].first / 1e6, 3),
-                  {0, *q.xmax},
+                  {*q.xmin, *q.xmax},
                   {reference_lines[k].first / 1e6, reference_lines[k].first / 1e6},
                   svg::Series::Style::line};
     l.dashed = true;
@@ -247,12 +327,14 @@ Figure dem_resolution_figure(const std::string&                                 
       title,
       stack_svgs({svg::to_svg(p), svg::to_svg(q)}),
       csv.str(),
-      "K_IC of the G-method (plane strain) at each resolution level of the DEM study, mean +- "
-      "standard deviation over its seeds, against the mean wall time per run (DEM run plus "
-      "G-method); dashed: the band of the finest level (" +
+      "K_IC of the G-method (plane strain) at each resolution level of the DEM study, mean and "
+      "its 95 % interval over the level's seeds (t, n - 1 degrees of freedom; no bar for a "
+      "level of one run), against the mean wall time per run (DEM run plus G-method), log "
+      "axes; dashed: the band of the finest level (" +
           band_label + "); below, the same levels against the mean particle radius" +
           (reference_lines.empty() ? std::string() : ", dashed: the reference values") + ". " +
           (s.note.empty() ? std::string() : "Study: " + s.note + ". ") +
+          dem_resolution_statement(csv_path) + " " +
           "From " + csv_path + ".");
 }
 } // namespace ccnbd::compare

@@ -2,6 +2,7 @@
 // numbers, sentence by sentence, from the cells and the summary (the same data as results.json),
 // so that any specimen file gets its own. Nothing here is pasted: a sentence whose numbers are
 // missing (a method not run) is left out or says what is missing.
+#include "ccnbd/compare/figures.hpp"
 #include "ccnbd/compare/report.hpp"
 
 #include "figures_util.hpp"
@@ -231,6 +232,21 @@ std::vector<std::string> report_findings(const Report& r)
                   "STCA Y*_min on the same geometries by " + range_text(table) +
                   "; K_IC by Eq. 1 is proportional to Y*_min, so this is the part of the ISRM "
                   "gap that a Y* recalibration removes.");
+  // 4b. Does the G-method's K_IC belong to the rock or to the model? The resolution study.
+  for (const auto& [role, path] : r.inputs)
+    if (role == "DEM resolution study" && method_of(r, "g_method"))
+    {
+      try
+      {
+        const auto st = dem_resolution_statement(path);
+        if (!st.empty())
+          out.push_back("The DEM resolution study (" + path + ", the resolution chart): " + st);
+      }
+      catch (const std::exception& e)
+      {
+        out.push_back(std::string("The DEM resolution study could not be read: ") + e.what());
+      }
+    }
   // 5. The DEM's modelling choices that the G-method's number depends on.
   if (method_of(r, "g_method"))
     out.push_back("The DEM G-method's K_IC rests on modelling choices that this report does not "

@@ -61,9 +61,42 @@ struct Frame
 {
   double x0, y0, w, h;               // plot area in pixels
   double xmin, xmax, ymin, ymax;     // data range
-  double px(double x) const { return x0 + (x - xmin) / (xmax - xmin) * w; }
-  double py(double y) const { return y0 + h - (y - ymin) / (ymax - ymin) * h; }
+  bool   lx = false, ly = false;     // logarithmic axes
+  static double T(double v, bool log) { return log ? std::log10(v) : v; }
+  double px(double x) const
+  {
+    return x0 + (T(x, lx) - T(xmin, lx)) / (T(xmax, lx) - T(xmin, lx)) * w;
+  }
+  double py(double y) const
+  {
+    return y0 + h - (T(y, ly) - T(ymin, ly)) / (T(ymax, ly) - T(ymin, ly)) * h;
+  }
+  /// a point drawable on these axes (finite, and > 0 on a log axis)
+  bool ok(double x, double y) const
+  {
+    return std::isfinite(x) && std::isfinite(y) && (!lx || x > 0) && (!ly || y > 0);
+  }
 };
+
+// Ticks of a log axis: 1, 2, 5 x 10^k inside [lo, hi] (all of 1..9 x 10^k when that gives < 3).
+std::vector<double> log_ticks(double lo, double hi)
+{
+  std::vector<double> t;
+  for (const auto& mult : {std::vector<int>{1, 2, 5}, std::vector<int>{1, 2, 3, 4, 5, 6, 7, 8, 9}})
+  {
+    t.clear();
+    for (int k = int(std::floor(std::log10(lo))); k <= int(std::ceil(std::log10(hi))); ++k)
+      for (int m : mult)
+      {
+        const double v = m * std::pow(10.0, k);
+        if (v >= lo * (1 - 1e-12) && v <= hi * (1 + 1e-12))
+          t.push_back(v);
+      }
+    if (t.size() >= 3)
+      break;
+  }
+  return t;
+}
 
 void header(std::ostringstream& os, int W, int H, const std::string& title)
 {
@@ -81,7 +114,7 @@ void axes(std::ostringstream& os, const Frame& f, const std::string& xl, const s
 {
   os << "<rect x=\"" << num(f.x0) << "\" y=\"" << num(f.y0) << "\" width=\"" << num(f.w)
      << "\" height=\"" << num(f.h) << "\" fill=\"none\" stroke=\"black\"/>\n";
-  const auto yt = nice_ticks(f.ymin, f.ymax);
+  const auto yt = f.ly ? log_ticks(f.ymin, f.ymax) : nice_ticks(f.ymin, f.ymax);
   for (double t : yt)
   {
     if (t < f.ymin - 1e-12 * std::abs(f.ymax - f.ymin) || t > f.ymax + 1e-12 * std::abs(f.ymax))
@@ -89,12 +122,12 @@ void axes(std::ostringstream& os, const Frame& f, const std::string& xl, const s
     os << "<line x1=\"" << num(f.x0) << "\" x2=\"" << num(f.x0 + f.w) << "\" y1=\"" << num(f.py(t))
        << "\" y2=\"" << num(f.py(t)) << "\" stroke=\"#e0e0e0\"/>\n";
     os << "<text x=\"" << num(f.x0 - 6) << "\" y=\"" << num(f.py(t) + 4)
-       << "\" text-anchor=\"end\">" << tick_label(t, yt.size() > 1 ? yt[1] - yt[0] : 1)
+       << "\" text-anchor=\"end\">" << tick_label(t, f.ly ? t : yt.size() > 1 ? yt[1] - yt[0] : 1)
        << "</text>\n";
   }
   if (xticks)
   {
-    const auto xt = nice_ticks(f.xmin, f.xmax);
+    const auto xt = f.lx ? log_ticks(f.xmin, f.xmax) : nice_ticks(f.xmin, f.xmax);
     for (double t : xt)
     {
       if (t < f.xmin - 1e-12 * std::abs(f.xmax - f.xmin) || t > f.xmax + 1e-12 * std::abs(f.xmax))
@@ -102,7 +135,7 @@ void axes(std::ostringstream& os, const Frame& f, const std::string& xl, const s
       os << "<line y1=\"" << num(f.y0) << "\" y2=\"" << num(f.y0 + f.h) << "\" x1=\"" << num(f.px(t))
          << "\" x2=\"" << num(f.px(t)) << "\" stroke=\"#e0e0e0\"/>\n";
       os << "<text x=\"" << num(f.px(t)) << "\" y=\"" << num(f.y0 + f.h + 18)
-         << "\" text-anchor=\"middle\">" << tick_label(t, xt.size() > 1 ? xt[1] - xt[0] : 1)
+         << "\" text-anchor=\"middle\">" << tick_label(t, f.lx ? t : xt.size() > 1 ? xt[1] - xt[0] : 1)
          << "</text>\n";
     }
   }
@@ -164,7 +197,8 @@ std::string to_svg(const Plot& p)
   for (const auto& s : p.series)
     for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
     {
-      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]))
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || (p.log_x && !(s.x[i] > 0)) ||
+          (p.log_y && !(s.y[i] > 0)))
         continue;
       xmin = std::min(xmin, s.x[i]);
       xmax = std::max(xmax, s.x[i]);
@@ -176,8 +210,27 @@ std::string to_svg(const Plot& p)
   const double padx = 0.03 * (xmax - xmin), pady = 0.05 * (ymax - ymin);
   Frame f{80, 40, p.width - 80.0 - 190.0, p.height - 40.0 - 60.0, p.xmin.value_or(xmin - padx),
           p.xmax.value_or(xmax + padx), p.ymin.value_or(ymin - pady), p.ymax.value_or(ymax + pady)};
-  widen(f.xmin, f.xmax);
-  widen(f.ymin, f.ymax);
+  f.lx = p.log_x;
+  f.ly = p.log_y;
+  // a log axis pads by a factor and needs a positive range
+  const auto log_range = [](double& lo, double& hi, double dmin, double dmax,
+                            const std::optional<double>& given_lo, const std::optional<double>& given_hi)
+  {
+    lo = given_lo && *given_lo > 0 ? *given_lo : dmin / 1.15;
+    hi = given_hi && *given_hi > 0 ? *given_hi : dmax * 1.15;
+    if (!(lo > 0))
+      lo = 1;
+    if (!(hi > lo))
+      hi = 10 * lo;
+  };
+  if (f.lx)
+    log_range(f.xmin, f.xmax, xmin, xmax, p.xmin, p.xmax);
+  else
+    widen(f.xmin, f.xmax);
+  if (f.ly)
+    log_range(f.ymin, f.ymax, ymin, ymax, p.ymin, p.ymax);
+  else
+    widen(f.ymin, f.ymax);
   if (p.equal_aspect)
   {
     // Shrink the frame so that one data unit has the same length on both axes.
@@ -199,13 +252,13 @@ std::string to_svg(const Plot& p)
       os << "<polyline fill=\"none\" stroke=\"" << color << "\" stroke-width=\"2\""
          << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << " points=\"";
       for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
-        if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]))
+        if (f.ok(s.x[i], s.y[i]))
           os << num(f.px(s.x[i])) << "," << num(f.py(s.y[i])) << " ";
       os << "\"/>\n";
     }
     if (s.style != Series::Style::line)
       for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
-        if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]))
+        if (f.ok(s.x[i], s.y[i]))
           os << "<circle cx=\"" << num(f.px(s.x[i])) << "\" cy=\"" << num(f.py(s.y[i]))
              << "\" r=\"2.5\" fill=\"" << color << "\"/>\n";
     labels.push_back(s.label);

@@ -59,6 +59,13 @@ Figure fem_convergence_figure(const std::string& csv_path);
 Figure dem_resolution_figure(const std::string&                                  csv_path,
                              const std::vector<std::pair<double, std::string>>& reference_lines = {});
 
+/// The answer of a DEM resolution study (issue 26, item 4), in words: whether the cheapest level
+/// lies within the study's tolerance of the finest at 2 standard errors (summarize_study), and
+/// the least-squares exponent of K_IC against the particle radius over the runs of the levels
+/// whose every regression group has R^2 >= r2_floor (a run table; its 95 % interval by t with
+/// n - 2 degrees of freedom). "" for no file; InputError as dem_resolution_figure.
+std::string dem_resolution_statement(const std::string& csv_path, double r2_floor = 0.5);
+
 /// A polyline on the crack plane (x_m, z_m columns), e.g. a critical front.
 struct Polyline
 {

@@ -30,6 +30,8 @@ struct Plot
   std::vector<Series>   series;
   std::optional<double> xmin, xmax, ymin, ymax;
   bool                  equal_aspect = false; ///< same scale on both axes (shapes, fronts)
+  /// logarithmic axes: ticks at 1, 2, 5 times the powers of ten; points <= 0 are left out
+  bool                  log_x = false, log_y = false;
   int                   width = 720, height = 480;
 };
 
