@@ -154,7 +154,8 @@ Figure fem_convergence_figure(const std::string& csv_path)
                         "FEM convergence study", fem_how);
 }
 
-std::string dem_resolution_statement(const std::string& path, double r2_floor)
+std::string dem_resolution_statement(const std::string& path, double r2_floor,
+                                     bool with_convergence)
 {
   if (path.empty())
     return "";
@@ -162,7 +163,9 @@ std::string dem_resolution_statement(const std::string& path, double r2_floor)
   std::ostringstream os;
   const auto&        F = s.levels[s.finest];
   // the convergence rule of the study
-  if (s.cheapest >= 0 && s.cheapest != s.finest)
+  if (!with_convergence)
+    ;
+  else if (s.cheapest >= 0 && s.cheapest != s.finest)
     os << "The cheapest level within " << fmt(100 * s.tolerance, 0) << " % of the finest at 2 "
        << "standard errors is " << s.levels[s.cheapest].level << ": the DEM K_IC converges. ";
   else
@@ -334,7 +337,7 @@ Figure dem_resolution_figure(const std::string&                                 
           band_label + "); below, the same levels against the mean particle radius" +
           (reference_lines.empty() ? std::string() : ", dashed: the reference values") + ". " +
           (s.note.empty() ? std::string() : "Study: " + s.note + ". ") +
-          dem_resolution_statement(csv_path) + " " +
+          dem_resolution_statement(csv_path, 0.5, false) + " " +
           "From " + csv_path + ".");
 }
 } // namespace ccnbd::compare

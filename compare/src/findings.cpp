@@ -150,9 +150,10 @@ std::vector<std::string> report_findings(const Report& r)
            "front's normal, its ends sliding along the saw-cut edge) gives, against the domain "
            "integral: " + routes + " (tolerance " + fmt(100 * tol, 1) + " %; " +
            std::to_string(flagged) + " of " + std::to_string(checked) + " fronts flagged).";
-    s += " The report does not generalise the curvature effect beyond these fronts: a front "
-         "whose centre leads its ends by several millimetres (the paper's Fig. 6 shapes) lowers "
-         "Y* by more, measured with both routes in docs/fem-curved.md (\"Two routes\").";
+    s += " The report does not generalise the curvature effect beyond these fronts: fronts "
+         "whose centre and edges lie several millimetres apart (the paper's Fig. 6 shapes, and "
+         "the critical front of the finest calibrated DEM run) lie further below the STCA at "
+         "the same area, measured with both routes in docs/fem-curved.md (\"Two routes\").";
     out.push_back(s);
   }
   // 2b. The modelling choice the G-method's number depends on most: the damping work.

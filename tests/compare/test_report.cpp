@@ -6,6 +6,7 @@
 #include "ccnbd/core/csv.hpp"
 #include "ccnbd/compare/kic.hpp"
 #include "ccnbd/compare/report.hpp"
+#include "ccnbd/compare/stats.hpp"
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/output.hpp"
 
@@ -334,11 +335,18 @@ TEST(ReportFigures, SpeedAccuracyFromAStudyOrNotComputed)
     EXPECT_NEAR(out.at(i, out.column("kic_mean_Pa_sqrt_m")), m, 1e-6 * m) << out.text[i][0];
     EXPECT_NEAR(out.at(i, out.column("kic_sd_Pa_sqrt_m")), std::sqrt(sd), 1e-6 * m);
     EXPECT_NEAR(out.at(i, out.column("wall_mean_s")), wm, 1e-9 * wm);
+    // the 95 % interval of the mean: t(0.975, n - 1) sd / sqrt(n), none for one run
+    const double hw = v.size() > 1 ? student_t_quantile(0.975, v.size() - 1.0) * std::sqrt(sd) /
+                                         std::sqrt(double(v.size()))
+                                   : 0.0;
+    EXPECT_NEAR(out.at(i, out.column("kic_half_width95_Pa_sqrt_m")), hw, 1e-6 * m);
   }
   EXPECT_EQ(out.text[2][0], "fine"); // coarse to fine, the finest last
-  EXPECT_NE(f.caption.find("finest level fine: 0.585 +- 0.007 (SD)"), std::string::npos)
+  // two runs at the finest level: t(0.975, 1) = 12.706 times its SD 0.0071 / sqrt(2)
+  EXPECT_NE(f.caption.find("finest level fine: 0.585 +- 0.064 (95 %)"), std::string::npos)
       << f.caption;
-  EXPECT_NE(f.svg.find("finest, +- SD"), std::string::npos);
+  EXPECT_NE(f.svg.find("finest, +- 95 %"), std::string::npos);
+  EXPECT_NE(f.caption.find("K_IC ~ r^"), std::string::npos) << f.caption; // the exponent
   EXPECT_NE(f.caption.find("Study: "), std::string::npos) << f.caption;
   // study_levels.csv as the study writes it gives the same levels.
   std::vector<StudyRun> rv;

@@ -64,7 +64,8 @@ Figure dem_resolution_figure(const std::string&                                 
 /// the least-squares exponent of K_IC against the particle radius over the runs of the levels
 /// whose every regression group has R^2 >= r2_floor (a run table; its 95 % interval by t with
 /// n - 2 degrees of freedom). "" for no file; InputError as dem_resolution_figure.
-std::string dem_resolution_statement(const std::string& csv_path, double r2_floor = 0.5);
+std::string dem_resolution_statement(const std::string& csv_path, double r2_floor = 0.5,
+                                     bool with_convergence = true);
 
 /// A polyline on the crack plane (x_m, z_m columns), e.g. a critical front.
 struct Polyline
