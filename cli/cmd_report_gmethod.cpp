@@ -128,6 +128,7 @@ nlohmann::json parts_json(const SeedRun& x)
           {"r_curve_window_area_m2", p.window_area},
           {"r_curve_window_G_J_per_m2", p.window_G},
           {"r_curve_ratio_last_over_first", p.r_curve_ratio},
+          {"r_curve_peak_window", p.peak_window},
           {"G_J_per_m2", x.gm.regression.G_mean},
           {"G_with_damping_work_J_per_m2", x.G_other_damping},
           {"rule", "events and bond energy up to the widest regression group's last sample; "

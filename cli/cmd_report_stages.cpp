@@ -233,7 +233,9 @@ nlohmann::json consistency_over_seeds(const Specimen&              s,
     return nullptr;
   const double        curvature = y_front / y_ref - 1;
   nlohmann::json      rows      = nlohmann::json::array();
-  std::vector<double> d, u, damp, off, rc;
+  std::vector<double> d, u, damp, off, rc, gg;
+  std::vector<std::vector<double>> windows; // each seed's dE_s/dA in its four growth steps
+  std::vector<int>                 peak_windows;
   for (const auto& run : dem.details["seeds"])
   {
     const double a = run.value("peak_alpha_equivalent", 0.0), P = run.value("peak_force_N", 0.0);
@@ -262,6 +264,13 @@ nlohmann::json consistency_over_seeds(const Specimen&              s,
       off.push_back(run["parts"].value("off_plane_energy_fraction", 0.0));
       if (run["parts"].value("r_curve_ratio_last_over_first", 0.0) > 0)
         rc.push_back(run["parts"]["r_curve_ratio_last_over_first"].get<double>());
+      const auto wg = run["parts"].value("r_curve_window_G_J_per_m2", std::vector<double>());
+      if (wg.size() == 4)
+      {
+        windows.push_back(wg);
+        peak_windows.push_back(run["parts"].value("r_curve_peak_window", -1));
+      }
+      gg.push_back(run["parts"].value("G_J_per_m2", 0.0));
     }
     rows.push_back(row);
   }
@@ -281,6 +290,15 @@ nlohmann::json consistency_over_seeds(const Specimen&              s,
                      : nlohmann::json{*std::min_element(v.begin(), v.end()),
                                       *std::max_element(v.begin(), v.end())};
   };
+  nlohmann::json window_mean;
+  if (!windows.empty())
+    for (std::size_t k = 0; k < 4; ++k)
+    {
+      double m = 0;
+      for (const auto& w : windows)
+        m += w[k] / double(windows.size());
+      window_mean.push_back(m);
+    }
   const auto ivd = damp.size() >= 2 ? compare::mean_interval(damp, std::vector<double>(damp.size(), 0.0))
                                     : compare::MeanInterval{};
   return {{"per_seed", rows},
@@ -294,6 +312,10 @@ nlohmann::json consistency_over_seeds(const Specimen&              s,
           {"off_plane_energy_fraction_range", range(off)},
           {"r_curve_ratio_mean", rc.empty() ? nlohmann::json() : nlohmann::json(mean(rc))},
           {"r_curve_ratio_range", range(rc)},
+          {"r_curve_window_G_mean_J_per_m2", window_mean},
+          {"r_curve_windows_seeds", windows.size()},
+          {"r_curve_peak_window_per_seed", peak_windows},
+          {"G_mean_J_per_m2", gg.empty() ? nlohmann::json() : nlohmann::json(mean(gg))},
           {"curvature_ratio_first_seed", curvature},
           {"rule", "per seed: K_LEFM = P_max Y*_STCA(alpha_eq of the run's critical front) (1 + c) "
                    "/ (B sqrt(D)), c = Y*(first seed's front)/Y*_STCA(its alpha_eq) - 1; the "

@@ -8,6 +8,7 @@
 #include "figures_util.hpp"
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <cstdio>
 
@@ -200,9 +201,28 @@ std::vector<std::string> report_findings(const Report& r)
         p += std::string(p.empty() ? "" : ", ") + "off-plane breaks hold " +
              fmt(100 * c["off_plane_energy_fraction_mean"].get<double>(), 0) +
              " % of the broken bonds' energy";
-      if (c.contains("r_curve_ratio_mean") && c["r_curve_ratio_mean"].is_number())
-        p += std::string(p.empty() ? "" : ", ") + "dE_s/dA late over early in the run " +
-             fmt(c["r_curve_ratio_mean"].get<double>(), 2);
+      if (c.contains("r_curve_window_G_mean_J_per_m2") &&
+          c["r_curve_window_G_mean_J_per_m2"].is_array() &&
+          c["r_curve_window_G_mean_J_per_m2"].size() == 4)
+      {
+        std::string w;
+        for (const auto& v : c["r_curve_window_G_mean_J_per_m2"])
+          w += (w.empty() ? "" : ", ") + fmt(v.get<double>(), 0);
+        // the growth step that holds the peak in most seeds
+        std::map<int, int> votes;
+        for (const auto& v : c.value("r_curve_peak_window_per_seed", std::vector<int>()))
+          ++votes[v];
+        int peak = -1, most = 0;
+        for (const auto& [k, n] : votes)
+          if (n > most)
+            peak = k, most = n;
+        p += std::string(p.empty() ? "" : ", ") + "dE_s/dA in four equal steps of the crack's " +
+             "growth " + w + " J/m^2" +
+             (peak >= 0 ? " (the peak in step " + std::to_string(peak + 1) + ")" : "") +
+             (c.contains("G_mean_J_per_m2") && c["G_mean_J_per_m2"].is_number()
+                  ? " against the G-method's G " + fmt(c["G_mean_J_per_m2"].get<double>(), 0)
+                  : std::string());
+      }
       if (!p.empty())
         parts += (parts.empty() ? "" : "; ") + sp.name + ": " + p;
     }
@@ -224,8 +244,9 @@ std::vector<std::string> report_findings(const Report& r)
                        : " Its parts, measured on the same runs: " + parts +
                              ". The damping work is the energy the runs release that the "
                              "G-method's E_s leaves out; off-plane breaks are energy E_s counts "
-                             "and LEFM's crack does not; a late-over-early ratio above 1 is an "
-                             "R-curve, which one slope about the peak averages over."));
+                             "and LEFM's crack does not; a slope that grows with the crack is an "
+                             "R-curve, which the G-method's one slope about the peak averages "
+                             "over."));
   // 4. What is left: the Y* of the ISRM table against our FEM's on the same geometry.
   const auto table = ystar_ratios(r, "isrm", "fem_stca");
   if (!table.empty())

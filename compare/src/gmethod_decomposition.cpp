@@ -83,6 +83,15 @@ GMethodDecomposition decompose_gmethod(const std::vector<AeEvent>& events,
   }
   if (d.window_G.size() >= 2 && d.window_G.front() > 0)
     d.r_curve_ratio = d.window_G.back() / d.window_G.front();
+  // where the peak force lies in that growth: the window nearest to its area
+  const auto pk = static_cast<std::size_t>(std::max(0, gm.regression.peak_index));
+  if (pk < S.size() && !d.window_area.empty())
+  {
+    double best = 1e300;
+    for (std::size_t w = 0; w < d.window_area.size(); ++w)
+      if (std::abs(d.window_area[w] - S[pk].area) < best)
+        best = std::abs(d.window_area[w] - S[pk].area), d.peak_window = static_cast<int>(w);
+  }
   return d;
 }
 } // namespace ccnbd::compare

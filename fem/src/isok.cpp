@@ -3,6 +3,7 @@
 #include "ccnbd/fem/isok.hpp"
 
 #include "ccnbd/core/error.hpp"
+#include "ccnbd/core/lsq.hpp"
 #include "ccnbd/core/log.hpp"
 
 #include <algorithm>
@@ -65,38 +66,11 @@ double arc_position(const std::vector<Point2>& f, const Point2& p)
   return s > 0 ? u / s : 0;
 }
 
-/// Least-squares polynomial of degree <= deg through (u, w); returns the coefficients.
+/// Least-squares polynomial of degree <= deg through (u, w); returns the coefficients (QR,
+/// core/lsq.hpp).
 std::vector<double> polyfit(const std::vector<double>& u, const std::vector<double>& w, int deg)
 {
-  deg = std::max(0, std::min<int>(deg, int(u.size()) - 1));
-  const int                        m = deg + 1;
-  std::vector<std::vector<double>> A(m, std::vector<double>(m + 1, 0.0));
-  for (std::size_t k = 0; k < u.size(); ++k)
-    for (int r = 0; r < m; ++r)
-    {
-      for (int c = 0; c < m; ++c)
-        A[r][c] += std::pow(u[k], r + c);
-      A[r][m] += std::pow(u[k], r) * w[k];
-    }
-  for (int c = 0; c < m; ++c)
-  {
-    int piv = c;
-    for (int r = c + 1; r < m; ++r)
-      if (std::abs(A[r][c]) > std::abs(A[piv][c]))
-        piv = r;
-    std::swap(A[c], A[piv]);
-    for (int r = 0; r < m; ++r)
-      if (r != c && A[c][c] != 0)
-      {
-        const double f = A[r][c] / A[c][c];
-        for (int k = c; k <= m; ++k)
-          A[r][k] -= f * A[c][k];
-      }
-  }
-  std::vector<double> c(m);
-  for (int r = 0; r < m; ++r)
-    c[r] = A[r][r] != 0 ? A[r][m] / A[r][r] : 0.0;
-  return c;
+  return polyfit_qr(u, w, deg);
 }
 
 double polyval(const std::vector<double>& c, double u)

@@ -3,6 +3,7 @@
 #include "ccnbd/fem/ystar.hpp"
 
 #include "ccnbd/core/error.hpp"
+#include "ccnbd/core/lsq.hpp"
 #include "ccnbd/core/log.hpp"
 #include "ccnbd/fem/elasticity.hpp"
 #include "ccnbd/meshes/ccnbd_mesh.hpp"
@@ -85,38 +86,13 @@ FittedMinimum fit_minimum(const std::vector<double>& x,
     return f;
   const std::size_t lo = im >= 2 ? std::min(im - 2, idx.size() >= 5 ? idx.size() - 5 : 0) : 0;
   const std::size_t hi = std::min(idx.size(), lo + 5);
-  // least squares y = c0 + c1 t + c2 t^2, t = x - x_m (normal equations, 3x3)
-  double S[5] = {0, 0, 0, 0, 0}, T[3] = {0, 0, 0};
+  // least squares y = c0 + c1 t + c2 t^2, t = x - x_m (QR, core/lsq.hpp)
+  std::vector<double> xs, ys;
   for (std::size_t k = lo; k < hi; ++k)
-  {
-    const double t = x[idx[k]] - f.alpha_m, v = y[idx[k]];
-    double       p = 1;
-    for (int e = 0; e < 5; ++e, p *= t)
-    {
-      S[e] += p;
-      if (e < 3)
-        T[e] += p * v;
-    }
-  }
-  const double M[3][3] = {{S[0], S[1], S[2]}, {S[1], S[2], S[3]}, {S[2], S[3], S[4]}};
-  const auto   det3    = [](const double A[3][3])
-  {
-    return A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
-           A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
-           A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
-  };
-  const double D = det3(M);
-  if (std::abs(D) < 1e-300)
+    xs.push_back(x[idx[k]]), ys.push_back(y[idx[k]]);
+  const auto c = polyfit_qr(xs, ys, 2, f.alpha_m);
+  if (c.size() < 3)
     return f;
-  double c[3];
-  for (int j = 0; j < 3; ++j)
-  {
-    double A[3][3];
-    for (int r = 0; r < 3; ++r)
-      for (int q = 0; q < 3; ++q)
-        A[r][q] = q == j ? T[r] : M[r][q];
-    c[j] = det3(A) / D;
-  }
   if (!(c[2] > 0))
     return f;
   const double tv = -c[1] / (2 * c[2]);
@@ -341,38 +317,13 @@ YstarResult compute_ystar(const Specimen&     s,
     for (std::size_t i = 0; i < n; ++i)
       as = std::max(as, std::abs(A[i] - am));
     const int                        deg = int(std::min<std::size_t>(4, n - 2));
-    std::vector<std::vector<double>> M(deg + 1, std::vector<double>(deg + 2, 0.0));
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const double t = (A[i] - am) / as;
-      for (int r = 0; r <= deg; ++r)
-      {
-        for (int c = 0; c <= deg; ++c)
-          M[r][c] += std::pow(t, r + c);
-        M[r][deg + 1] += std::pow(t, r) * U[i];
-      }
-    }
-    for (int c = 0; c <= deg; ++c) // Gaussian elimination with partial pivoting
-    {
-      int piv = c;
-      for (int r = c + 1; r <= deg; ++r)
-        if (std::abs(M[r][c]) > std::abs(M[piv][c]))
-          piv = r;
-      std::swap(M[c], M[piv]);
-      for (int r = 0; r <= deg; ++r)
-        if (r != c)
-        {
-          const double f = M[r][c] / M[c][c];
-          for (int k = c; k <= deg + 1; ++k)
-            M[r][k] -= f * M[c][k];
-        }
-    }
+    const auto c = polyfit_qr(A, U, deg, am, as); // QR, core/lsq.hpp
     for (std::size_t i = 0; i < n; ++i)
     {
       const double t  = (A[i] - am) / as;
       double       dU = 0;
       for (int r = 1; r <= deg; ++r)
-        dU += r * (M[r][deg + 1] / M[r][r]) * std::pow(t, r - 1) / as;
+        dU += r * c[r] * std::pow(t, r - 1) / as;
       out.curve[i].Y_compliance = scale * std::sqrt(out.E_prime * std::max(2 * dU, 0.0));
     }
   }

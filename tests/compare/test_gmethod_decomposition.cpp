@@ -48,7 +48,10 @@ TEST(GMethodDecomposition, CountsOffPlaneBreaksUpToTheRegressionWindow)
 
 TEST(GMethodDecomposition, FindsTheRCurveOfTwoSlopes)
 {
-  const auto d = compare::decompose_gmethod({}, two_slope_run(100, 300), 1e-3, 2);
+  auto run                   = two_slope_run(100, 300);
+  run.regression.peak_index  = 160; // A = 1.6e-4: in the second window
+  const auto d               = compare::decompose_gmethod({}, run, 1e-3, 2);
+  EXPECT_EQ(d.peak_window, 1);
   ASSERT_EQ(d.window_G.size(), 2u);
   EXPECT_NEAR(d.window_G[0], 100, 1e-6); // first window: A in [1e-6, 1.005e-4]
   EXPECT_NEAR(d.window_G[1], 300, 2.0);  // second: one sample on the kink

@@ -28,6 +28,7 @@ struct GMethodDecomposition
   double      off_plane_count_fraction = 0, off_plane_energy_fraction = 0;
   std::vector<double> window_area, window_G;   ///< R-curve: window centre area [m^2], slope [J/m^2]
   double              r_curve_ratio = 0;       ///< last window's G over the first's (0: < 2 windows)
+  int                 peak_window   = -1;      ///< the window (index above) holding the peak's area
   double              bond_energy_per_area = 0; ///< bond_energy / fracture area at up_to_step [J/m^2]
 };
 
