@@ -16,6 +16,7 @@ if(NOT TARGET ${DEAL_II_TARGET_RELEASE})
   include(${DEAL_II_TARGET_CONFIG}) # imported targets with deal.II's own link interface
 endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE) # small dense linear algebra (core/src/lsq.cpp)
+find_package(Boost 1.74 REQUIRED) # Boost.Math, header-only (compare/src/stats.cpp)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)

@@ -9,6 +9,7 @@ packages=(
   libdeal.ii-dev petsc-dev                # FEM: deal.II 9.4 with PETSc, MPI, Trilinos
   libgmsh-dev gmsh                        # meshes: gmsh 4.8 C++ API (OpenCASCADE)
   libeigen3-dev                           # small dense linear algebra
+  libboost-dev                            # Boost.Math: the F and t distributions (compare/stats)
   libcli11-dev nlohmann-json3-dev         # command line, JSON summaries
   libgtest-dev googletest libbenchmark-dev  # tests and benchmarks
   librsvg2-bin python3                    # PNG copies of the SVG figures (rsvg-convert), report checks

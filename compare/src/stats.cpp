@@ -1,5 +1,10 @@
 #include "ccnbd/compare/stats.hpp"
 
+#include <boost/math/distributions/fisher_f.hpp>
+#include <boost/math/distributions/normal.hpp>
+#include <boost/math/distributions/students_t.hpp>
+#include <boost/math/special_functions/beta.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,61 +12,22 @@
 
 namespace ccnbd::compare
 {
-namespace
-{
-// Continued fraction for I_x(a, b) (A&S 26.5.8), evaluated by the modified Lentz method.
-double beta_continued_fraction(double a, double b, double x)
-{
-  const double tiny = 1e-300, eps = 1e-15;
-  double       c = 1.0, d = 1.0 - (a + b) * x / (a + 1.0);
-  if (std::abs(d) < tiny)
-    d = tiny;
-  d        = 1.0 / d;
-  double h = d;
-  for (int m = 1; m <= 10000; ++m)
-  {
-    const double m2 = 2.0 * m;
-    double       aa = m * (b - m) * x / ((a + m2 - 1.0) * (a + m2));
-    d               = 1.0 + aa * d;
-    d               = std::abs(d) < tiny ? tiny : d;
-    c               = 1.0 + aa / c;
-    c               = std::abs(c) < tiny ? tiny : c;
-    d               = 1.0 / d;
-    h *= d * c;
-    aa = -(a + m) * (a + b + m) * x / ((a + m2) * (a + m2 + 1.0));
-    d  = 1.0 + aa * d;
-    d  = std::abs(d) < tiny ? tiny : d;
-    c  = 1.0 + aa / c;
-    c  = std::abs(c) < tiny ? tiny : c;
-    d  = 1.0 / d;
-    const double del = d * c;
-    h *= del;
-    if (std::abs(del - 1.0) < eps)
-      return h;
-  }
-  throw std::runtime_error("incomplete_beta: continued fraction did not converge");
-}
-} // namespace
-
+// The distributions come from Boost.Math (issue 29: the tested library, not a hand-written
+// incomplete beta): regularised incomplete beta, Fisher's F, Student's t and its quantile.
 double incomplete_beta(double a, double b, double x)
 {
   if (!(a > 0) || !(b > 0) || !(x >= 0) || !(x <= 1))
     throw std::invalid_argument("incomplete_beta: need a, b > 0 and 0 <= x <= 1");
-  if (x == 0 || x == 1)
-    return x;
-  const double log_front =
-    std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
-  // Use the continued fraction where it converges fast, the symmetry relation elsewhere.
-  if (x < (a + 1.0) / (a + b + 2.0))
-    return std::exp(log_front) * beta_continued_fraction(a, b, x) / a;
-  return 1.0 - std::exp(log_front) * beta_continued_fraction(b, a, 1.0 - x) / b;
+  return boost::math::ibeta(a, b, x);
 }
 
 double f_distribution_upper_tail(double f, double d1, double d2)
 {
   if (!(f >= 0))
     return 1.0;
-  return incomplete_beta(0.5 * d2, 0.5 * d1, d2 / (d2 + d1 * f));
+  if (std::isinf(f))
+    return 0.0;
+  return boost::math::cdf(boost::math::complement(boost::math::fisher_f(d1, d2), f));
 }
 
 LinearFit linear_fit(const std::vector<double>& x, const std::vector<double>& y)
@@ -111,26 +77,19 @@ double student_t_cdf(double t, double dof)
   if (!(dof > 0))
     throw std::invalid_argument("student_t_cdf: degrees of freedom must be > 0");
   if (std::isinf(dof))
-    return 0.5 * std::erfc(-t / std::sqrt(2.0));
-  const double tail = 0.5 * incomplete_beta(0.5 * dof, 0.5, dof / (dof + t * t));
-  return t >= 0 ? 1.0 - tail : tail;
+    return boost::math::cdf(boost::math::normal(), t);
+  return boost::math::cdf(boost::math::students_t(dof), t);
 }
 
 double student_t_quantile(double p, double dof)
 {
   if (!(p > 0 && p < 1))
     throw std::invalid_argument("student_t_quantile: p must lie in (0, 1)");
-  if (p < 0.5)
-    return -student_t_quantile(1 - p, dof);
-  double lo = 0, hi = 1;
-  while (student_t_cdf(hi, dof) < p)
-    hi *= 2;
-  while (hi - lo > 1e-12 * std::max(1.0, hi))
-  {
-    const double mid = 0.5 * (lo + hi);
-    (student_t_cdf(mid, dof) < p ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
+  if (!(dof > 0))
+    throw std::invalid_argument("student_t_quantile: degrees of freedom must be > 0");
+  if (std::isinf(dof))
+    return boost::math::quantile(boost::math::normal(), p);
+  return boost::math::quantile(boost::math::students_t(dof), p);
 }
 
 MeanInterval mean_interval(const std::vector<double>& v, const std::vector<double>& ureg,

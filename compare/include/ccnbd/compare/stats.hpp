@@ -6,12 +6,12 @@
 
 namespace ccnbd::compare
 {
-/// Regularised incomplete beta function I_x(a, b), 0 <= x <= 1, a, b > 0 (continued fraction,
-/// modified Lentz method; Abramowitz & Stegun 26.5.8). Accurate to ~1e-14 relative.
+/// Regularised incomplete beta function I_x(a, b), 0 <= x <= 1, a, b > 0 (boost::math::ibeta;
+/// std::invalid_argument outside that range).
 double incomplete_beta(double a, double b, double x);
 
-/// Upper tail P(F > f) of Fisher's F distribution with (d1, d2) degrees of freedom:
-///   p = I_{d2/(d2 + d1 f)}(d2/2, d1/2).
+/// Upper tail P(F > f) of Fisher's F distribution with (d1, d2) degrees of freedom
+/// (boost::math::fisher_f; 1 for f < 0, 0 for f = inf).
 double f_distribution_upper_tail(double f, double d1, double d2);
 
 struct LinearFit
@@ -29,11 +29,11 @@ struct LinearFit
 /// Least squares y = slope x + intercept. Needs n >= 3 and x not all equal (std::invalid_argument).
 LinearFit linear_fit(const std::vector<double>& x, const std::vector<double>& y);
 
-/// P(T <= t) of Student's t distribution with `dof` > 0 degrees of freedom (infinite: normal):
-///   P = 1 - I_{dof/(dof + t^2)}(dof/2, 1/2) / 2 for t >= 0, by symmetry below.
+/// P(T <= t) of Student's t distribution with `dof` > 0 degrees of freedom (infinite: normal;
+/// boost::math::students_t).
 double student_t_cdf(double t, double dof);
 
-/// The p-quantile of Student's t (0 < p < 1), by bisection on student_t_cdf to 1e-12.
+/// The p-quantile of Student's t (0 < p < 1; boost::math::quantile).
 double student_t_quantile(double p, double dof);
 
 /// A mean over independent runs (packing seeds) with a two-sided interval that carries two
