@@ -247,7 +247,7 @@ Figure dem_resolution_figure(const std::string&                                 
   std::ostringstream csv;
   csv << "level,radius_mean_m,runs,wall_mean_s,kic_mean_Pa_sqrt_m,kic_sd_Pa_sqrt_m,"
          "kic_half_width95_Pa_sqrt_m,kic_rel_to_finest\n";
-  svg::Series pts{"levels, mean +- 95 % interval", {}, {}, svg::Series::Style::line_points};
+  svg::Series pts{"levels: mean, 95 %", {}, {}, svg::Series::Style::line_points};
   pts.color   = "#1f77b4";
   double xmax = 0, xmin = 1e300;
   for (const auto& L : s.levels)
@@ -294,7 +294,7 @@ Figure dem_resolution_figure(const std::string&                                 
   q.ylabel = p.ylabel;
   q.width  = p.width;
   q.log_x = q.log_y = true;
-  svg::Series rp{"levels, mean +- 95 % interval", {}, {}, svg::Series::Style::line_points};
+  svg::Series rp{"levels: mean, 95 %", {}, {}, svg::Series::Style::line_points};
   rp.color    = pts.color;
   double rmax = 0, rmin = 1e300;
   for (const auto& L : s.levels)
