@@ -241,7 +241,7 @@ FrontEvaluation evaluate_front(const meshes::MeshInfo& info,
                                int                     min_points,
                                double                  morph_delta,
                                const EndTangent&       end_tangent,
-                               const OnEdge&           edge_slide)
+                               const std::function<bool(const Vec3&, Vec3*)>& edge_tangent)
 {
   const auto      t0 = std::chrono::steady_clock::now();
   FrontEvaluation e;
@@ -269,14 +269,7 @@ FrontEvaluation evaluate_front(const meshes::MeshInfo& info,
   fo.rings             = default_rings(ring_c, n_rings);
   fo.half_space        = info.model != meshes::Model::full;
   fo.ring_tolerance    = ring_tolerance;
-  if (edge_slide && end_tangent)
-    fo.edge_tangent = [&](const Vec3& X, Vec3* e)
-    {
-      if (!edge_slide(X))
-        return false;
-      *e = end_tangent(X);
-      return true;
-    };
+  fo.edge_tangent      = edge_tangent;
   const auto        r  = domain_integrals(model, mat, fo);
   const std::size_t k0 = fo.rings.size() >= 3 ? 1 : 0;
   for (std::size_t k = k0; k < fo.rings.size(); ++k)
@@ -548,9 +541,9 @@ CurvedFrontResult curved_front_ystar(const CurvedFrontSetup&    c,
                             ? fp.real("front.morph_delta") * req.h_front
                             : 0.0,
                           [&g](const Vec3& p) { return boundary_tangent(g, p); },
-                          fp.integer("rings.edge_slide") == 1 ? OnEdge([&g](const Vec3& X)
-                                                                       { return on_saw_cut_edge(g, X); })
-                                                              : OnEdge());
+                          fp.integer("rings.edge_slide") == 1
+                            ? saw_cut_edge_tangent(g) // the rule of ccnbd ystar (ystar.cpp)
+                            : std::function<bool(const Vec3&, Vec3*)>());
   r.eval.t_mesh          = t_mesh;
   r.E_prime              = c.mat.plane_strain_modulus();
   r.patch_half_width     = c.b_load;

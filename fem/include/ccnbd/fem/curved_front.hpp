@@ -51,15 +51,14 @@ struct FrontEvaluation
 /// Unit tangent, in the crack plane, of the boundary that a front end at the given point lies on
 /// (the saw-cut edge, or a disc face past a1): the line along which the end advances.
 using EndTangent = std::function<Vec3(const Vec3&)>;
-/// True for a point on the saw-cut edge (where the notch meets the uncut ligament).
-using OnEdge = std::function<bool(const Vec3&)>;
 
 /// Solves the mesh `info` (already written) under `load` and evaluates the domain integrals at
 /// front_point_count(L, h) points of its front polyline, rings default_rings(ring_c, n_rings).
 /// J averaged over the rings as in ystar.cpp (ring 1 left out when there are >= 3).
 /// morph_delta > 0 [m] adds the second route (FrontEvaluation::G_morph): two more solves; the
-/// front's ends slide along end_tangent (empty: they advance along the front's normal). With
-/// edge_slide, the domain integral's extension also slides along the edge (FrontOptions).
+/// front's ends slide along end_tangent (empty: they advance along the front's normal).
+/// edge_tangent becomes FrontOptions::edge_tangent: given, the domain integral's extension also
+/// slides along the saw-cut edge (as ccnbd ystar's with rings.edge_slide = 1).
 FrontEvaluation evaluate_front(const meshes::MeshInfo& info,
                                const Material&         mat,
                                const Load&             load,
@@ -71,7 +70,7 @@ FrontEvaluation evaluate_front(const meshes::MeshInfo& info,
                                int                     min_points  = 2,
                                double                  morph_delta = 0,
                                const EndTangent&       end_tangent = {},
-                               const OnEdge&           edge_slide  = {});
+                               const std::function<bool(const Vec3&, Vec3*)>& edge_tangent = {});
 
 struct CurvedFrontResult
 {
