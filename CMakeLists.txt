@@ -40,6 +40,7 @@ add_subdirectory(meshes)
 add_subdirectory(dem)
 add_subdirectory(fem)
 add_subdirectory(compare)
+add_subdirectory(pipeline)
 add_subdirectory(cli)
 if(EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench) # benchmarks: built, never run by ctest

@@ -19,6 +19,14 @@ struct Common
   std::string command_line;
 };
 
+/// Thrown by a command that ends on purpose with a status other than 0 (e.g. 3: an ensemble
+/// stopped by --max-members before it was complete); main() returns `status`, prints nothing.
+struct ExitStatus
+{
+  int status = 0;
+  explicit ExitStatus(int s) : status(s) {}
+};
+
 using AddCommand = std::function<void(CLI::App&, Common&)>;
 
 /// All registered commands, ordered by key.

@@ -51,6 +51,10 @@ int main(int argc, char** argv)
   {
     return app.exit(e);
   }
+  catch (const cli::ExitStatus& e)
+  {
+    return e.status;
+  }
   catch (const InputError& e)
   {
     std::cerr << "ccnbd: error: " << e.what() << "\n";

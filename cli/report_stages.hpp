@@ -12,6 +12,8 @@
 #include <map>
 #include <optional>
 #include <cstdio>
+#include "ccnbd/core/hash.hpp"
+
 #include <sstream>
 #include <string>
 #include <utility>
@@ -19,16 +21,7 @@
 
 namespace ccnbd::cli::report_stage
 {
-// FNV-1a, for cache keys: the same inputs give the same folder name.
-inline std::string fnv1a(const std::string& text)
-{
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text)
-    h = (h ^ c) * 1099511628211ull;
-  char b[17];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
-  return b;
-}
+using ccnbd::fnv1a; // core/hash.hpp
 
 inline std::string specimen_row(const Specimen& s)
 {

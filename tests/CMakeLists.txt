@@ -3,7 +3,7 @@
 # codes, messages, no half-written output) is tested by tests/cli/.
 include(GoogleTest)
 
-foreach(part core meshes dem fem compare)
+foreach(part core meshes dem fem compare pipeline)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/test_*.cpp)
   add_executable(test_${part} ${sources})
   target_link_libraries(test_${part} PRIVATE ccnbd_${part} GTest::gtest_main)

@@ -37,6 +37,31 @@ std::vector<double> polyfit_qr(const std::vector<double>& x,
   return std::vector<double>(c.data(), c.data() + c.size());
 }
 
+std::vector<double> lstsq_qr(const std::vector<std::vector<double>>& rows,
+                             const std::vector<double>&              y)
+{
+  if (rows.size() != y.size())
+    throw std::invalid_argument("lstsq_qr: " + std::to_string(rows.size()) + " rows, " +
+                                std::to_string(y.size()) + " right-hand sides");
+  if (rows.empty())
+    return {};
+  const Eigen::Index n = Eigen::Index(rows.size()), m = Eigen::Index(rows[0].size());
+  Eigen::MatrixXd    A(n, m);
+  Eigen::VectorXd    b(n);
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    if (Eigen::Index(rows[i].size()) != m)
+      throw std::invalid_argument("lstsq_qr: row " + std::to_string(i) + " has " +
+                                  std::to_string(rows[i].size()) + " entries, row 0 " +
+                                  std::to_string(m));
+    for (Eigen::Index k = 0; k < m; ++k)
+      A(i, k) = rows[i][k];
+    b(i) = y[i];
+  }
+  const Eigen::VectorXd c = A.colPivHouseholderQr().solve(b);
+  return std::vector<double>(c.data(), c.data() + c.size());
+}
+
 double polyval(const std::vector<double>& c, double t)
 {
   double v = 0;

@@ -1,3 +1,4 @@
+#include "ccnbd/core/hash.hpp"
 #include "ccnbd/dem/run.hpp"
 
 #include "ccnbd/core/error.hpp"
@@ -21,14 +22,6 @@ namespace fs = std::filesystem;
 
 namespace
 {
-std::uint64_t fnv1a(const std::string& s)
-{
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : s)
-    h = (h ^ c) * 1099511628211ULL;
-  return h;
-}
-
 std::string checkpoint_name(long step)
 {
   char buf[64];
@@ -261,7 +254,7 @@ void load_run_checkpoint(const std::string& path,
                          const std::string& option)
 {
   std::vector<Sample> samples;
-  read_checkpoint(path, fnv1a(scene.params.to_string()), sim, samples, option);
+  read_checkpoint(path, fnv1a64(scene.params.to_string()), sim, samples, option);
 }
 
 RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
@@ -271,7 +264,7 @@ RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
   const auto          t_start = std::chrono::steady_clock::now();
   const Scene         scene   = read_scene(scene_path);
   const ParameterSet& p       = scene.params;
-  const std::uint64_t hash    = fnv1a(p.to_string());
+  const std::uint64_t hash    = fnv1a64(p.to_string());
   log::info("dem: packing " + scene.shape + " specimen (seed " +
             std::to_string(p.integer("scene.seed")) + ")");
   const Specimen3D sp      = build_specimen(scene, opt.threads);

@@ -277,7 +277,9 @@ YstarResult compute_ystar(const Specimen&     s,
   // ranks.
   const int         n_ranks = mpi_size(), rank = mpi_rank();
   const std::string mode    = fp.text("ystar.mpi_mode");
-  const bool        split   = n_ranks > 1 && (mode == "alphas" || (mode == "auto" && n_alpha >= n_ranks));
+  const bool        serial  = mode == "serial"; // an ensemble member: this rank alone
+  const bool        split   = !serial && n_ranks > 1 &&
+                       (mode == "alphas" || (mode == "auto" && n_alpha >= n_ranks));
   out.alpha_parallel        = split;
   log::Progress progress("ystar " + s.name, split ? (n_alpha - rank + n_ranks - 1) / n_ranks : n_alpha);
   int                     done = 0;
@@ -289,7 +291,7 @@ YstarResult compute_ystar(const Specimen&     s,
     const double       alpha = n_alpha == 1 ? lo : lo + (hi - lo) * i / (n_alpha - 1.0);
     std::ostringstream name;
     name << s.name << "_alpha_" << std::fixed << std::setprecision(4) << alpha;
-    const AlphaPoint pt = solve_at(alpha, name.str(), false, split);
+    const AlphaPoint pt = solve_at(alpha, name.str(), false, split || serial);
     progress.update(++done);
     log::info("ystar " + s.name + ": alpha = " + std::to_string(alpha) +
               ", Y*_G = " + std::to_string(pt.Y_energy) + ", " + std::to_string(pt.n_dofs) +
@@ -351,7 +353,7 @@ YstarResult compute_ystar(const Specimen&     s,
   if (!vtu_path.empty())
   {
     const auto t_vtu = std::chrono::steady_clock::now();
-    solve_at(out.minima[0].alpha_m, s.name + "_alpha_m", true, false);
+    solve_at(out.minima[0].alpha_m, s.name + "_alpha_m", true, serial);
     out.t_vtu = seconds_since(t_vtu);
   }
   out.vtu_path        = vtu_path;

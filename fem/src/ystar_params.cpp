@@ -95,10 +95,11 @@ ParameterSet ystar_parameters()
       "fem.amg_coarse_size", 2000, Range::closed(6, 100000), "ML direct coarse solve below this size");
   p.declare_text("ystar.mpi_mode",
                  "auto",
-                 {"auto", "alphas", "solve"},
+                 {"auto", "alphas", "solve", "serial"},
                  "under mpirun: alphas = each rank solves whole crack lengths (the curve equals the "
                  "1-rank one exactly), solve = every solve is distributed over the ranks, auto = "
-                 "alphas when n_alpha >= ranks");
+                 "alphas when n_alpha >= ranks, serial = this rank alone computes the whole curve "
+                 "(the members of an ensemble such as ccnbd ystar-table)");
   p.declare_integer("ystar.morph_check",
                     0,
                     Range::closed(0, 1),

@@ -17,6 +17,11 @@ std::vector<double> polyfit_qr(const std::vector<double>& x,
                                double                     shift = 0,
                                double                     scale = 1);
 
+/// Least squares x ~ argmin ||A x - y|| of a dense system given by rows (every row the same
+/// length), by column-pivoting QR. Throws std::invalid_argument on mismatched sizes.
+std::vector<double> lstsq_qr(const std::vector<std::vector<double>>& rows,
+                             const std::vector<double>&              y);
+
 /// sum_k c_k t^k (Horner).
 double polyval(const std::vector<double>& c, double t);
 } // namespace ccnbd
