@@ -28,6 +28,8 @@ KicTable kic_table(const SpecimenSet& set)
   for (const auto& s : set.specimens)
     for (const auto& m : set.ymin_methods)
     {
+      if (!s.ymin.count(m)) // e.g. the Y* table outside its range: flagged by the caller
+        continue;
       KicEntry e;
       e.specimen = s.name;
       e.method   = m;

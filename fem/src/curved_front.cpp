@@ -164,6 +164,15 @@ double load_fraction(meshes::Model m)
 }
 } // namespace
 
+MorphSpec front_morph_spec(const meshes::MeshInfo& info,
+                           const FrontResult&      r,
+                           const FrontOptions&     fo,
+                           double                  delta,
+                           const EndTangent&       end_tangent)
+{
+  return morph_spec(info, r, fo, delta, end_tangent);
+}
+
 Vec3 boundary_tangent(const meshes::ChevronGeometry& g, const Vec3& p)
 {
   if (std::abs(std::abs(p[2]) - 0.5 * g.B) < 1e-6 * g.B)

@@ -142,7 +142,9 @@ YstarResult compute_ystar(const Specimen&     s,
   const double  scale = s.B * std::sqrt(s.D()) / out.P;
   const SolverOptions so = ystar_solver_options(fp);
 
-  const bool morph = fp.integer("ystar.morph_check") == 1;
+  const bool        morph      = fp.integer("ystar.morph_check") == 1;
+  const std::string compliance = fp.text("ystar.compliance");
+  out.compliance_mode          = compliance;
   // local = true: this rank alone meshes and solves (alpha-parallel runs)
   const auto solve_at = [&](double alpha, const std::string& name, bool write_vtu, bool local)
   {
@@ -225,6 +227,21 @@ YstarResult compute_ystar(const Specimen&     s,
       pt.flags.push_back("solver_not_converged");
     for (const auto& f : pt.flags)
       log::warning("ystar " + s.name + " alpha = " + std::to_string(alpha) + ": " + f);
+    if (!write_vtu && compliance == "morph")
+    {
+      // compliance on one mesh family: G = -dPi/dA = (P^2/2) dC/dA by the same mesh morphed by
+      // +-delta along the crack, every front node advancing, the ends along the saw-cut edge
+      // (the second route of ccnbd front ystar, issue 26; Parks 1974, deLorenzi 1982)
+      const auto mr = morph_energy_release(
+          model, mat, load, so,
+          front_morph_spec(info, res, fo, fp.real("ystar.compliance_delta") * h_eff,
+                           [&g](const Vec3& X) { return boundary_tangent(g, X); }));
+      pt.G_compliance = mr.G;
+      pt.Y_compliance = scale * std::sqrt(out.E_prime * std::max(mr.G, 0.0));
+      pt.t_morph += mr.t_total;
+      if (!mr.converged)
+        pt.flags.push_back("solver_not_converged: a compliance morph solve");
+    }
     if (write_vtu)
       model.write_vtu(vtu_path);
     else if (morph)
@@ -249,7 +266,7 @@ YstarResult compute_ystar(const Specimen&     s,
       const auto mr  = morph_energy_release(model, mat, load, so, ms);
       pt.G_morph     = mr.G;
       pt.Y_morph    = scale * std::sqrt(out.E_prime * std::max(mr.G, 0.0));
-      pt.t_morph    = mr.t_total;
+      pt.t_morph    += mr.t_total;
       if (!mr.converged)
         pt.flags.push_back("solver_not_converged: a morphed solve");
       log::info("ystar " + s.name + " alpha = " + std::to_string(alpha) + ": morph check G = " +
@@ -305,7 +322,7 @@ YstarResult compute_ystar(const Specimen&     s,
   // polynomial U(A) through the whole curve: each crack length has its own mesh, and the mesh
   // noise of U is of the order of U(a + da) - U(a), so differences of neighbours are useless.
   const auto model = meshes::model_from_string(mp.text("mesh.model"));
-  if (out.curve.size() >= 4)
+  if (compliance == "polyfit" && out.curve.size() >= 4)
   {
     const std::size_t   n = out.curve.size();
     std::vector<double> A(n), U(n);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "ccnbd/meshes/chevron_geometry.hpp"
+#include "ccnbd/meshes/mesh_contract.hpp"
 
 #include "ccnbd/fem/domain_integral.hpp"
 #include "ccnbd/fem/elasticity.hpp"
@@ -58,6 +59,16 @@ struct MorphResult
   bool        converged  = false;
   double      t_total    = 0; ///< wall time of the two solves [s]
 };
+
+/// The second route's virtual extension of the mesh's own front (info.fronts[0]): every node
+/// along its in-plane normal, c = 1 everywhere (so that G_morph is G_avg), an end on the saw-cut
+/// edge or a disc face sliding along it (end_tangent). Used by ccnbd front ystar and by the
+/// compliance definition of ccnbd ystar (curved_front.cpp).
+MorphSpec front_morph_spec(const meshes::MeshInfo&                 info,
+                           const FrontResult&                      r,
+                           const FrontOptions&                     fo,
+                           double                                  delta,
+                           const std::function<Vec3(const Vec3&)>& end_tangent);
 
 /// The line a front end advances along: on a disc face z = +-B/2 the face's trace in the crack
 /// plane (x), else the saw-cut edge x = notch_half_length(z) (unit tangent, central difference).

@@ -24,7 +24,12 @@ nlohmann::json to_json(const YstarResult& r)
       {"mid", "Y* = B sqrt(D)/P K(z = 0) from J (mid-thickness)"},
       {"meanK", "Y* = B sqrt(D)/P mean over the front of K_I (interaction integral)"},
       {"compliance",
-       "Y* = B sqrt(D)/P sqrt(E' G), G = 2 dU_model/dA_model (polynomial fit of U(A))"},
+       r.compliance_mode == "polyfit"
+           ? "Y* = B sqrt(D)/P sqrt(E' G), G = 2 dU_model/dA_model (polynomial fit of U(A) across "
+             "the meshes of the crack lengths)"
+           : "Y* = B sqrt(D)/P sqrt(E' G), G = (P^2/2) dC/dA = -dPi/dA on the mesh of each crack "
+             "length morphed by +-delta along the crack (whole front, ends along the saw-cut "
+             "edge; ystar.compliance = morph)"},
       {"morph",
        "Y* = B sqrt(D)/P sqrt(E' G), G = 2 (U(+delta) - U(-delta))/(2 delta L): vertices near "
        "the front moved by delta q along the crack (same mesh; ystar.morph_check = 1; L = int q ds, "

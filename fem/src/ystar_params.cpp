@@ -100,6 +100,20 @@ ParameterSet ystar_parameters()
                  "1-rank one exactly), solve = every solve is distributed over the ranks, auto = "
                  "alphas when n_alpha >= ranks, serial = this rank alone computes the whole curve "
                  "(the members of an ensemble such as ccnbd ystar-table)");
+  p.declare_text("ystar.compliance",
+                 "morph",
+                 {"morph", "polyfit", "off"},
+                 "the compliance definition Y*_C (G = (P^2/2) dC/dA at fixed load): morph = on the "
+                 "mesh of each crack length, morphed by +-delta along the crack (the whole front, "
+                 "its ends sliding along the saw-cut edge; two extra solves per alpha), equal to "
+                 "int J ds / L up to discretisation; polyfit = the earlier polynomial of U(A) "
+                 "across the meshes of different crack lengths (mesh noise: -20 % to +28 % off the "
+                 "energy value, issue 27); off = none");
+  p.declare_real("ystar.compliance_delta",
+                 0.02,
+                 Range{0, 0.5, false, true},
+                 "1",
+                 "the virtual crack extension of the compliance morph, in units of h_front");
   p.declare_integer("ystar.morph_check",
                     0,
                     Range::closed(0, 1),

@@ -104,13 +104,32 @@ compare::TableRow row_from(const compare::TableMember& m, const nlohmann::json& 
   return r;
 }
 
-/// The key of a member: its geometry and every parameter that reaches compute_ystar.
+/// The values of a parameter set as "name = value" lines (no doc strings: rewording a doc
+/// keeps the members; any changed or added value recomputes them).
+std::string values_text(const ParameterSet& p)
+{
+  std::ostringstream os;
+  os.precision(17);
+  for (const auto& e : p.entries())
+  {
+    os << e.name << " = ";
+    if (e.kind == ParameterSet::Kind::text)
+      os << e.text;
+    else
+      os << e.number;
+    os << "\n";
+  }
+  return os.str();
+}
+
+/// The key of a member: its geometry and every parameter value that reaches compute_ystar.
 std::string member_key(const Specimen& s, const ParameterSet& fp, const ParameterSet& mp)
 {
   std::ostringstream k;
   k.precision(17);
   k << member_format << "; R " << s.R << " B " << s.B << " a0 " << s.alpha0 << " a1 " << s.alpha1
-    << " aB " << s.alphaB << " P " << s.Pmax << "; parameters " << fnv1a(fp.to_string() + mp.to_string());
+    << " aB " << s.alphaB << " P " << s.Pmax << "; parameters "
+    << fnv1a(values_text(fp) + values_text(mp));
   return k.str();
 }
 
@@ -131,6 +150,7 @@ void table_member_defaults(ParameterSet& fp)
     };
     set_default("ystar.n_alpha", "10");
     set_default("ystar.morph_check", "0");
+    set_default("ystar.compliance", "off"); // two more solves per crack length; not tabulated
   }
   fp.set("ystar.mpi_mode", "serial", "ystar-table (each member on one rank)");
 }

@@ -8,8 +8,12 @@
 //                      slice-synthesis STCA calibrations mean; ../shared/notes/fem-methods.md s. 0)
 //   mid      Y*_mid  = (B sqrt(D)/P) K_J(z = 0)        (mid-thickness, from J)
 //   meanK    Y*_K    = (B sqrt(D)/P) mean_s K_I(s)     (interaction integral, length-weighted)
-// plus the global check Y*_C from the compliance: G = 2 dU_model/dA_model from a least-squares
-// polynomial (degree <= 4) of the strain energy against the model's crack area along the curve.
+// plus the global check Y*_C from the compliance, G = (P^2/2) dC/dA = -dPi/dA at fixed load, on
+// one mesh family (ystar.compliance = morph, the default): the mesh of each crack length morphed
+// by +-delta along the crack, the whole front advancing and its ends sliding along the saw-cut
+// edge; it equals int J ds / L up to discretisation (a test: within 0.5 % on C-8). The earlier
+// definition (polyfit: a polynomial of U across the meshes of different crack lengths) is kept as
+// an option; its mesh noise put it -20 % to +28 % off (issue 27).
 // Optional check (ystar.morph_check): Y*_morph from G = -dPi/dA of a virtual crack extension by
 // mesh morphing at fixed topology (Parks 1974; deLorenzi 1982), two extra solves per alpha.
 #pragma once
@@ -44,6 +48,7 @@ struct AlphaPoint
   double      alpha = 0, a = 0, b = 0; ///< crack length ratio, a [m], ligament width b(a) [m]
   double      Y_energy = 0, Y_mid = 0, Y_meanK = 0, Y_compliance = 0; ///< 0: not available
   double      G_avg = 0, U_model = 0, int_J = 0;                      ///< [J/m^2], [J], [J/m]
+  double      G_compliance = 0; ///< (P^2/2) dC/dA on this mesh, morphed (ystar.compliance) [J/m^2]
   double      ring_spread = 0;                                        ///< worst interior point [1]
   /// Optional (ystar.morph_check = 1): G from a same-topology virtual crack extension (mesh
   /// morphing, +-delta, outermost ring, q_t = sum c_i tent_i) and G_morph_ref, the domain
@@ -79,6 +84,7 @@ struct YstarResult
   double                     wall_s = 0;
   double                     t_vtu  = 0; ///< the extra solve at alpha_m and the VTU [s]
   bool                       alpha_parallel = false; ///< MPI ranks solved different alphas
+  std::string                compliance_mode = "morph"; ///< ystar.compliance
 };
 
 /// Runs the sweep. `workdir` receives the meshes; `vtu_path` ("" = none) the solution at alpha_m.
