@@ -1,8 +1,8 @@
 // ccnbd gmethod-study: the G-method resolution study of issue 6 (docs/gmethod-study.md). Runs the
 // DEM scene of each level (several seeds at the coarsest levels), the G-method on each run, and
 // writes study_runs.csv, study_levels.csv, study.json and study.svg/.png (K_IC +- sd against
-// wall time). Runs already done (a record.json with the same scene text) are reused, so an
-// interrupted study continues where it stopped.
+// wall time). The runs are an ensemble over MPI ranks (pipeline/ensemble.hpp): one result file
+// per run in members/, so an interrupted study continues where it stopped.
 #include "commands.hpp"
 
 #include "ccnbd/compare/gmethod_run.hpp"
@@ -13,6 +13,9 @@
 #include "ccnbd/core/output.hpp"
 #include "ccnbd/dem/run.hpp"
 #include "ccnbd/dem/scene.hpp"
+#include "ccnbd/core/hash.hpp"
+#include "ccnbd/fem/elasticity.hpp"
+#include "ccnbd/pipeline/ensemble.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -35,14 +38,6 @@ struct StudyArgs
   double                   E_GPa = 0, nu = -2, tolerance = 0.03;
 };
 
-std::string read_text(const std::string& path)
-{
-  std::ifstream      in(path);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
 /// The scene of one run: the level's scene with its seed, snapshots off and an absolute specimen
 /// file (the copy lives in the run folder).
 std::string scene_text(const std::string& level_path, long seed)
@@ -58,35 +53,37 @@ std::string scene_text(const std::string& level_path, long seed)
   return p.to_string();
 }
 
-compare::StudyRun run_one(const StudyArgs& a,
-                          const std::string& level_path,
-                          long               seed,
-                          const std::string& command_line)
+/// A run's record (the ensemble member's result) as a StudyRun; `cost` holds its wall time.
+compare::StudyRun study_run(const nlohmann::json& j, const nlohmann::json& cost)
+{
+  compare::StudyRun r;
+  r.level        = j.at("level");
+  r.radius_mean  = j.at("radius_mean_m");
+  r.seed         = j.at("seed");
+  r.particles    = j.at("particles");
+  r.steps        = j.at("steps");
+  r.ae_events    = j.at("ae_events");
+  r.peak_force   = j.at("peak_force_N");
+  r.G            = j.at("G_J_per_m2");
+  r.kic          = j.at("kic_plane_strain_Pa_sqrt_m");
+  r.r2_min       = j.at("r2_min");
+  r.r2_mean      = j.at("r2_mean");
+  r.warnings     = j.at("warnings");
+  r.wall_seconds = cost.value("wall_s", 0.0);
+  return r;
+}
+
+/// One DEM run of the study and its G-method (an ensemble member: one rank, a.threads threads).
+/// Returns {"result": the record, "cost": {"wall_s", "threads"}}; the record is the same for
+/// any thread or rank count (the DEM is bit-identical over threads).
+nlohmann::json run_one(const StudyArgs& a,
+                       const std::string& level_path,
+                       long               seed,
+                       const std::string& command_line)
 {
   const std::string level = fs::path(level_path).stem().string();
   const fs::path    dir   = fs::path(a.out) / "runs" / (level + "-seed" + std::to_string(seed));
   const std::string text  = scene_text(level_path, seed);
-  const fs::path    rec   = dir / "record.json";
-  if (fs::exists(rec) && read_text((dir / "scene.toml").string()) == text)
-  {
-    const auto        j = nlohmann::json::parse(read_text(rec.string()));
-    compare::StudyRun r;
-    r.level        = j.at("level");
-    r.radius_mean  = j.at("radius_mean_m");
-    r.seed         = j.at("seed");
-    r.particles    = j.at("particles");
-    r.steps        = j.at("steps");
-    r.ae_events    = j.at("ae_events");
-    r.peak_force   = j.at("peak_force_N");
-    r.G            = j.at("G_J_per_m2");
-    r.kic          = j.at("kic_plane_strain_Pa_sqrt_m");
-    r.r2_min       = j.at("r2_min");
-    r.r2_mean      = j.at("r2_mean");
-    r.wall_seconds = j.at("wall_s");
-    r.warnings     = j.at("warnings");
-    log::info("gmethod study: " + level + " seed " + std::to_string(seed) + ": done before");
-    return r;
-  }
   write_file_atomic((dir / "scene.toml").string(), text);
   const auto scene = dem::read_scene((dir / "scene.toml").string());
   if (!scene.chevron)
@@ -109,42 +106,31 @@ compare::StudyRun run_one(const StudyArgs& a,
   compare::write_gmethod_outputs(gm, g, *scene.chevron, (dir / "gmethod").string(), command_line);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-  compare::StudyRun r;
-  r.level       = level;
-  r.radius_mean = 0.5 * (scene.material.radius_min + scene.material.radius_max);
-  r.seed        = seed;
-  r.particles   = dem.summary.at("particles");
-  r.steps       = dem.summary.at("steps");
-  r.ae_events   = static_cast<long>(gm.n_events);
-  r.peak_force  = dem.summary.at("peak_force_N");
-  r.G           = gm.regression.G_mean;
-  r.kic         = gm.kic_plane_strain;
-  r.r2_min      = gm.regression.groups.empty() ? 0 : 1;
+  double r2_min = gm.regression.groups.empty() ? 0 : 1, r2_mean = 0;
   for (const auto& grp : gm.regression.groups)
   {
-    r.r2_min = std::min(r.r2_min, grp.fit.r2);
-    r.r2_mean += grp.fit.r2 / static_cast<double>(gm.regression.groups.size());
+    r2_min = std::min(r2_min, grp.fit.r2);
+    r2_mean += grp.fit.r2 / static_cast<double>(gm.regression.groups.size());
   }
-  r.wall_seconds = wall;
-  r.warnings     = static_cast<int>(gm.warnings.size());
-  nlohmann::json j{{"level", r.level},
-                   {"radius_mean_m", r.radius_mean},
-                   {"seed", r.seed},
-                   {"particles", r.particles},
-                   {"steps", r.steps},
-                   {"ae_events", r.ae_events},
-                   {"peak_force_N", r.peak_force},
-                   {"G_J_per_m2", r.G},
-                   {"kic_plane_strain_Pa_sqrt_m", r.kic},
-                   {"r2_min", r.r2_min},
-                   {"r2_mean", r.r2_mean},
-                   {"wall_s", r.wall_seconds},
-                   {"threads", a.threads},
-                   {"warnings", r.warnings},
+  nlohmann::json j{{"level", level},
+                   {"radius_mean_m", 0.5 * (scene.material.radius_min + scene.material.radius_max)},
+                   {"seed", seed},
+                   {"particles", dem.summary.at("particles")},
+                   {"steps", dem.summary.at("steps")},
+                   {"ae_events", static_cast<long>(gm.n_events)},
+                   {"peak_force_N", dem.summary.at("peak_force_N")},
+                   {"G_J_per_m2", gm.regression.G_mean},
+                   {"kic_plane_strain_Pa_sqrt_m", gm.kic_plane_strain},
+                   {"r2_min", r2_min},
+                   {"r2_mean", r2_mean},
+                   {"warnings", static_cast<int>(gm.warnings.size())},
                    {"warning_texts", gm.warnings}};
-  write_json_summary(rec.string(), j, command_line);
-  char buf[256];
+  nlohmann::json rec = j;
+  rec["wall_s"]      = wall;
+  rec["threads"]     = a.threads;
+  write_json_summary((dir / "record.json").string(), rec, command_line);
+  const auto r = study_run(j, {{"wall_s", wall}});
+  char       buf[256];
   std::snprintf(buf,
                 sizeof buf,
                 "%s seed %ld: %ld particles, peak %.1f N, G %.2f J/m^2, K_IC %.4f MPa m^0.5, "
@@ -159,7 +145,7 @@ compare::StudyRun run_one(const StudyArgs& a,
                 r.ae_events,
                 wall);
   log::info(std::string("gmethod study: ") + buf);
-  return r;
+  return {{"result", j}, {"cost", {{"wall_s", wall}, {"threads", a.threads}}}};
 }
 
 void add_study(CLI::App& app, Common& common)
@@ -208,7 +194,11 @@ void add_study(CLI::App& app, Common& common)
           lv.push_back({-(s.material.radius_min + s.material.radius_max), l});
         }
         std::stable_sort(lv.begin(), lv.end());
-        std::vector<compare::StudyRun> runs;
+        // The runs as an ensemble (pipeline/ensemble.hpp): under mpirun the ranks share them,
+        // each run on one rank with --threads threads; one file per run in members/, so a
+        // killed study resumes without rerunning a finished one.
+        std::vector<pipeline::EnsembleMember> members;
+        std::vector<std::pair<std::string, long>> jobs;
         for (std::size_t i = 0; i < lv.size(); ++i)
         {
           const long base =
@@ -216,20 +206,49 @@ void add_study(CLI::App& app, Common& common)
           const int n = static_cast<int>(i) < a->seeded_levels ? a->seeds : 1;
           for (int k = 0; k < n; ++k)
           {
-            runs.push_back(run_one(*a, lv[i].second, base + k, common.command_line));
-            // Partial results after every run.
-            const auto s = compare::summarize_study(runs, a->tolerance);
-            write_file_atomic(a->out + "/study_runs.csv", compare::runs_csv(runs));
-            write_file_atomic(a->out + "/study_levels.csv", compare::levels_csv(s));
-            write_file_atomic(a->out + "/study.svg", compare::study_svg(s));
-            if (have_svg_to_png())
-              png_from_svg(a->out + "/study.svg");
-            auto j    = compare::to_json(s);
-            j["E_Pa"] = 1e9 * a->E_GPa;
-            j["nu"]   = a->nu;
-            j["threads"] = a->threads;
-            write_json_summary(a->out + "/study.json", j, common.command_line);
+            const std::string level = fs::path(lv[i].second).stem().string();
+            jobs.push_back({lv[i].second, base + k});
+            members.push_back({level + "-seed" + std::to_string(base + k),
+                               "gmethod-study run 1; E " + std::to_string(a->E_GPa) + " GPa, nu " +
+                                   std::to_string(a->nu) + "; scene " +
+                                   fnv1a(scene_text(lv[i].second, base + k))});
           }
+        }
+        pipeline::EnsembleOptions eo;
+        eo.folder = (fs::path(a->out) / "members").string();
+        eo.label  = "gmethod study";
+        const auto rep = pipeline::run_ensemble(
+            members,
+            [&](std::size_t i)
+            { return run_one(*a, jobs[i].first, jobs[i].second, common.command_line); },
+            eo);
+        if (!rep.complete)
+        {
+          std::string f;
+          for (const auto& x : rep.failed)
+            f += "\n  " + x;
+          throw std::runtime_error("gmethod study: " + std::to_string(rep.failed.size()) +
+                                   " runs failed (run the same command to retry them):" + f);
+        }
+        if (fem::mpi_rank() != 0)
+          return;
+        std::vector<compare::StudyRun> runs;
+        for (const auto& m : members)
+          runs.push_back(study_run(*pipeline::read_member(eo.folder, m),
+                                   pipeline::read_member_cost(eo.folder, m)));
+        {
+          const auto s = compare::summarize_study(runs, a->tolerance);
+          write_file_atomic(a->out + "/study_runs.csv", compare::runs_csv(runs));
+          write_file_atomic(a->out + "/study_levels.csv", compare::levels_csv(s));
+          write_file_atomic(a->out + "/study.svg", compare::study_svg(s));
+          if (have_svg_to_png())
+            png_from_svg(a->out + "/study.svg");
+          auto j       = compare::to_json(s);
+          j["E_Pa"]    = 1e9 * a->E_GPa;
+          j["nu"]      = a->nu;
+          j["threads"] = a->threads;
+          j["mpi_ranks"] = fem::mpi_size();
+          write_json_summary(a->out + "/study.json", j, common.command_line);
         }
         const auto s = compare::summarize_study(runs, a->tolerance);
         for (const auto& L : s.levels)

@@ -7,6 +7,7 @@
 #include "ccnbd/compare/gmethod_run.hpp"
 #include "ccnbd/compare/kic.hpp"
 #include "ccnbd/compare/report.hpp"
+#include "ccnbd/compare/ystar_table.hpp"
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/log.hpp"
 #include "ccnbd/core/numbers.hpp"
@@ -157,8 +158,11 @@ void add_report(CLI::App& app, Common& common)
     std::string              specimens, out = "out/report", reference, isrm_validity;
     std::string              dem_scene, dem_material; ///< "": next to the specimen file
     int                      dem_seeds    = 5;
-    std::vector<std::string> methods   = {
-          "isrm", "wang2013", "fem_stca", "g_method", "fem_curved", "fem_isok", "cohesive"};
+    std::vector<std::string> methods   = {"isrm",     "wang2013",   "table",    "fem_stca",
+                                          "g_method", "fem_curved", "fem_isok", "cohesive"};
+    bool                     methods_given = false;
+    std::string              ystar_table; ///< "": ccnbd-ystar-table.csv next to the specimens
+    double                   E_GPa = 0, nu = -1; ///< from the command line (0, -1: not given)
     std::vector<std::string> dem_runs, fem_runs;
     std::string              fem_convergence, dem_resolution;
     int                      threads = 1, jobs = 2;
@@ -185,6 +189,17 @@ void add_report(CLI::App& app, Common& common)
                   "reference values (quantity,value,unit,source); default: data/reference-kic.csv "
                   "next to the specimen file")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--ystar-table",
+                  opt->ystar_table,
+                  "the open Y*_min table of `ccnbd ystar-table` for method 'table'; default: "
+                  "ccnbd-ystar-table.csv next to the specimen file, if there")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--E-GPa", opt->E_GPa,
+                  "Young's modulus of the rock [GPa] for the FEM and cohesive stages; default: "
+                  "dem_E_ucs of the reference file, else the calibrated DEM material's")
+      ->check(CLI::Range(0.01, 1000.0));
+  cmd->add_option("--nu", opt->nu, "Poisson's ratio of the rock (with --E-GPa)")
+      ->check(CLI::Range(0.0, 0.49));
   cmd->add_option("--isrm-validity",
                   opt->isrm_validity,
                   "geometric validity range of the ISRM Y* table (docs/report.md); default: "
@@ -214,7 +229,8 @@ void add_report(CLI::App& app, Common& common)
                   "the Y* columns of the file (isrm, wang2013, ...), fem_stca, g_method, "
                   "fem_curved, fem_isok, cohesive")
       ->delimiter(',')
-      ->capture_default_str();
+      ->capture_default_str()
+      ->each([opt](const std::string&) { opt->methods_given = true; });
   cmd->add_option("--dem-run",
                   opt->dem_runs,
                   "SPECIMEN=DIR: use this `ccnbd dem run` output instead of running the scene")
@@ -273,21 +289,85 @@ void add_report(CLI::App& app, Common& common)
       [opt, &common]
       {
         // Everything that can be wrong with the input is checked before anything is written.
-        const auto set = read_specimens(opt->specimens);
+        auto       set = read_specimens(opt->specimens);
+        const fs::path data_dir = fs::path(opt->specimens).parent_path();
+        // The reference file (SCB K_IC, the paper's E and nu): optional. Without one (a lab's own
+        // specimens) the report compares the methods with each other and says so.
         const auto ref_path =
-            opt->reference.empty()
-                ? (fs::path(opt->specimens).parent_path() / "reference-kic.csv").string()
-                : opt->reference;
-        const auto refs = read_reference_values(ref_path);
-        const auto it   = refs.find("kic_scb_dazhou_mean");
-        if (it == refs.end())
-          throw InputError(ref_path +
-                           ": no quantity 'kic_scb_dazhou_mean' (the SCB reference K_IC)");
-        // E and nu of the DEM material: our UCS scene is not calibrated yet, so the paper's UCS
-        // values (Sect. 4.1) are used, and the report says so.
-        const auto E_ref = refs.find("dem_E_ucs"), nu_ref = refs.find("dem_nu_ucs");
-        if (E_ref == refs.end() || nu_ref == refs.end())
-          throw InputError(ref_path + ": no quantities 'dem_E_ucs' and 'dem_nu_ucs'");
+            opt->reference.empty() ? (data_dir / "reference-kic.csv").string() : opt->reference;
+        const bool have_refs = !opt->reference.empty() || fs::exists(ref_path);
+        const auto refs = have_refs ? read_reference_values(ref_path)
+                                    : std::map<std::string, ReferenceValue>{};
+        ReferenceValue scb;
+        scb.source = "no reference file: " + ref_path + " does not exist";
+        if (have_refs)
+        {
+          const auto it = refs.find("kic_scb_dazhou_mean");
+          if (it == refs.end())
+            throw InputError(ref_path + ": no quantity 'kic_scb_dazhou_mean' (the SCB reference "
+                             "K_IC; docs/report.md lists what a reference file holds)");
+          scb = it->second;
+        }
+        // E and nu: from the command line, else the reference file's (the paper's UCS values,
+        // Sect. 4.1), else the calibrated DEM material's own UCS run (below).
+        if ((opt->E_GPa > 0) != (opt->nu >= 0))
+          throw InputError("--E-GPa and --nu: give both or neither");
+        ReferenceValue E_val, nu_val;
+        if (opt->E_GPa > 0)
+        {
+          E_val  = {opt->E_GPa * 1e9, "Pa", "given on the command line (--E-GPa, --nu)"};
+          nu_val = {opt->nu, "-", "given on the command line (--nu)"};
+        }
+        else if (refs.count("dem_E_ucs") && refs.count("dem_nu_ucs"))
+        {
+          E_val  = refs.at("dem_E_ucs");
+          nu_val = refs.at("dem_nu_ucs");
+        }
+        else if (have_refs)
+          throw InputError(ref_path + ": no quantities 'dem_E_ucs' and 'dem_nu_ucs' (or give "
+                           "--E-GPa and --nu)");
+        // The open Y* table: method 'table' for every specimen inside its range.
+        const auto table_path = opt->ystar_table.empty()
+                                    ? (data_dir / "ccnbd-ystar-table.csv").string()
+                                    : opt->ystar_table;
+        const auto validity_path0 =
+            opt->isrm_validity.empty() ? (data_dir / "isrm-ccnbd-validity.csv").string()
+                                       : opt->isrm_validity;
+        if (fs::exists(table_path) && fs::exists(validity_path0))
+          for (const auto& f : compare::add_table_ystar(
+                   set,
+                   compare::read_ystar_table(table_path,
+                                             compare::read_validity_range(validity_path0)),
+                   false))
+            log::warning("report: " + f);
+        // Without --methods: the methods this file and folder support, in the default order.
+        if (!opt->methods_given)
+        {
+          std::vector<std::string> supported, left;
+          const bool has_scene = fs::exists(opt->dem_scene.empty()
+                                                ? (data_dir / "scenes" / "ccnbd-c8-coarse-jaws.toml")
+                                                : fs::path(opt->dem_scene));
+          for (const auto& m : opt->methods)
+          {
+            const bool file_column = m == "isrm" || m == "wang2013" || m == "table";
+            const bool ok = file_column ? std::find(set.ymin_methods.begin(), set.ymin_methods.end(),
+                                                    m) != set.ymin_methods.end()
+                            : m == "g_method" ? has_scene
+                            : m == "cohesive" ? has_scene || opt->sigma_t_MPa > 0
+                                              : true;
+            (ok ? supported : left).push_back(m);
+          }
+          if (!left.empty())
+          {
+            std::string l;
+            for (const auto& m : left)
+              l += (l.empty() ? "" : ", ") + m;
+            log::info("report: methods left out, as " + set.path + " and its folder do not "
+                      "support them (no Y* column, table or DEM scene): " + l);
+          }
+          opt->methods = supported;
+        }
+
         const auto dem_runs = runs_by_specimen(opt->dem_runs, set, "--dem-run", "summary.json");
         const auto fem_runs = runs_by_specimen(opt->fem_runs, set, "--fem-run", "ystar.json");
         // The study files of the speed-accuracy charts: a bad one stops here, not after the runs.
@@ -324,7 +404,6 @@ void add_report(CLI::App& app, Common& common)
         // Brazilian test that gives the cohesive model its sigma_t (none is assumed).
         const auto selected = [&](const char* key)
         { return std::find(opt->methods.begin(), opt->methods.end(), key) != opt->methods.end(); };
-        const fs::path data_dir = fs::path(opt->specimens).parent_path();
         if (opt->dem_scene.empty())
           opt->dem_scene = (data_dir / "scenes" / "ccnbd-c8-coarse-jaws.toml").string();
         if (opt->dem_material.empty())
@@ -339,15 +418,24 @@ void add_report(CLI::App& app, Common& common)
         std::vector<compare::Method> all = compare::file_ystar_methods(set, validity);
         all.push_back(fem_stca(fem_runs));
         const DemMaterial material =
-            dem_material(opt->dem_material, opt->dem_scene, E_ref->second, nu_ref->second);
+            dem_material(opt->dem_material, opt->dem_scene, E_val, nu_val);
+        if (!(E_val.value > 0) && material.E > 0) // the calibrated material's own E and nu
+        {
+          E_val  = {material.E, "Pa", material.elastic_source};
+          nu_val = {material.nu, "-", material.elastic_source};
+        }
+        if (!(E_val.value > 0) && (selected("cohesive") || selected("g_method")))
+          throw InputError("E and nu: no reference file with dem_E_ucs and dem_nu_ucs and no "
+                           "calibrated DEM material: give --E-GPa and --nu");
         all.push_back(
             dem_gmethod(opt->dem_scene, opt->specimens, material, opt->dem_seeds, dem_runs));
         // Plug points (docs/report.md): replace a pending method by its run function.
         all.push_back(report_stage::fem_curved_stage(opt->curved_sets));
         all.push_back(report_stage::fem_isok_stage(opt->isok));
-        opt->cohesive.E              = E_ref->second.value;
-        opt->cohesive.nu             = nu_ref->second.value;
-        opt->cohesive.elastic_source = "the paper's UCS values, " + E_ref->second.source;
+        opt->cohesive.E              = E_val.value;
+        opt->cohesive.nu             = nu_val.value;
+        opt->cohesive.elastic_source = opt->E_GPa > 0 ? E_val.source
+                                                      : "the paper's UCS values, " + E_val.source;
         all.push_back(report_stage::cohesive_stage(opt->cohesive));
         std::vector<compare::Method> methods;
         for (const auto& key : opt->methods)
@@ -400,7 +488,7 @@ void add_report(CLI::App& app, Common& common)
               one.specimens.push_back(s);
           if (one.specimens.empty())
             throw InputError("--worker: specimen '" + opt->worker + "' is not in " + set.path);
-          compare::build_report(one, methods, it->second.value, it->second.source, ctx);
+          compare::build_report(one, methods, scb.value, scb.source, ctx);
           return;
         }
         if (opt->jobs > 1 && set.specimens.size() > 1)
@@ -414,10 +502,13 @@ void add_report(CLI::App& app, Common& common)
             log::warning("report: the worker of " + f +
                          " failed; its missing stages run again in this process");
         }
-        auto report = compare::build_report(set, methods, it->second.value, it->second.source, ctx);
+        auto report = compare::build_report(set, methods, scb.value, scb.source, ctx);
         report.machine = compare::this_machine(fem::backend_versions());
         report.inputs  = {{"specimen file", fs::absolute(opt->specimens).string()},
-                          {"reference values", fs::absolute(ref_path).string()}};
+                          {"reference values", have_refs ? fs::absolute(ref_path).string()
+                                                         : std::string("none")}};
+        if (std::find(opt->methods.begin(), opt->methods.end(), "table") != opt->methods.end())
+          report.inputs.push_back({"Y* table", fs::absolute(table_path).string()});
         if (validity.count("isrm"))
           report.inputs.push_back(
               {"ISRM validity range", fs::absolute(validity["isrm"].path).string()});

@@ -97,6 +97,7 @@ void add_ystar_table(CLI::App& app, Common& common)
         }
         o.grid  = compare::table_grid(tp);
         o.range = compare::read_validity_range(opt->validity);
+        compare::table_members(o.grid, o.range); // a grid with no valid geometry: refused now
         if (opt->references != "none")
           o.references = read_specimens(opt->references).specimens;
         o.out           = opt->out;

@@ -81,13 +81,23 @@ std::vector<std::string> report_findings(const Report& r)
       gaps += (gaps.empty() ? "" : "; ") + r.methods[i].label + " " +
               fmt(r.summary[i].mean / 1e6, 3) + " (" + signed_pct(r.summary[i].vs_reference_percent) +
               ", n = " + std::to_string(r.summary[i].n) + ")";
-  if (!gaps.empty())
+  if (!(ref > 0))
+  {
+    std::string means;
+    for (std::size_t i = 0; i < r.methods.size(); ++i)
+      if (r.summary[i].n > 0)
+        means += (means.empty() ? "" : "; ") + r.methods[i].label + " " +
+                 fmt(r.summary[i].mean / 1e6, 3) + " (n = " + std::to_string(r.summary[i].n) + ")";
+    out.push_back("No reference K_IC was given, so no CCNBD-SCB gap is computed. Mean K_IC over "
+                  "the specimens [MPa m^0.5]: " + (means.empty() ? "none computed" : means) + ".");
+  }
+  else if (!gaps.empty())
     out.push_back("The CCNBD-SCB gap, as the mean K_IC over the specimens against the SCB "
                   "reference " + fmt(ref / 1e6, 3) + " MPa m^0.5: " + gaps + ".");
   // 2. Does the G-method narrow the gap?
   const auto* gm   = summary_of(r, "g_method");
   const auto* isrm = summary_of(r, "isrm");
-  if (gm && isrm)
+  if (gm && isrm && ref > 0)
   {
     const double dg = std::abs(gm->vs_reference_percent), di = std::abs(isrm->vs_reference_percent);
     std::string  cells;

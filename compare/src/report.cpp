@@ -106,8 +106,10 @@ std::vector<Method> file_ystar_methods(const SpecimenSet&                       
   {
     Method k;
     k.key       = name;
-    k.label     = name == "isrm" ? "ISRM (Fowell 1995) Y*" :
-                  name == "wang2013" ? "Wang et al. (2013) Y*" : "Y* '" + name + "' (file)";
+    k.label     = name == "isrm"     ? "ISRM (Fowell 1995) Y*"
+                  : name == "wang2013" ? "Wang et al. (2013) Y*"
+                  : name == "table"    ? "Open Y* table (ccnbd ystar-table)"
+                                       : "Y* '" + name + "' (file)";
     k.source    = "Eq. 1 with Y*_min from column Ymin_" + name + " of " + set.path;
     k.paper_key = name;
     const auto range = validity.find(name);
@@ -117,6 +119,12 @@ std::vector<Method> file_ystar_methods(const SpecimenSet&                       
                                                    : std::optional(range->second)](
                 const Specimen& s, const MethodContext&) {
       MethodResult r;
+      if (!s.ymin.count(name)) // e.g. the Y* table outside its range (flagged where it was read)
+      {
+        r.flag("outside the Y* table's range",
+               "no Y*_min '" + name + "' for " + s.name + " (outside the range of its table)");
+        return r;
+      }
       r.computed = true;
       if (range)
         for (const auto& v : validity_violations(s, *range))
@@ -277,12 +285,14 @@ nlohmann::json to_json(const Report& r)
     {
       e["kic_mean_Pa_sqrt_m"]   = m.mean;
       e["kic_sd_Pa_sqrt_m"]     = m.sd;
-      e["vs_reference_percent"] = m.vs_reference_percent;
+      if (r.reference_kic > 0)
+        e["vs_reference_percent"] = m.vs_reference_percent;
     }
     if (m.has_paper)
     {
       e["paper_kic_mean_Pa_sqrt_m"]   = m.paper_mean;
-      e["paper_vs_reference_percent"] = 100.0 * (m.paper_mean / r.reference_kic - 1.0);
+      if (r.reference_kic > 0)
+        e["paper_vs_reference_percent"] = 100.0 * (m.paper_mean / r.reference_kic - 1.0);
     }
     sum.push_back(e);
   }
@@ -360,9 +370,12 @@ Table summary_table(const Report& r)
     const auto  nc = "not computed: no specimen computed";
     t.rows.push_back(
       {r.methods[i].label, std::to_string(m.n), m.n ? fmt(m.mean / 1e6, 3) : nc,
-       m.n > 1 ? fmt(m.sd / 1e6, 3) : m.n ? "not computed: n = 1" : nc, m.n ? fmt(m.vs_reference_percent, 1) : nc,
+       m.n > 1 ? fmt(m.sd / 1e6, 3) : m.n ? "not computed: n = 1" : nc,
+       !(r.reference_kic > 0) ? "no reference" : m.n ? fmt(m.vs_reference_percent, 1) : nc,
        m.has_paper ? fmt(m.paper_mean / 1e6, 3) : "not published",
-       m.has_paper ? fmt(100.0 * (m.paper_mean / r.reference_kic - 1.0), 1) : "not published"});
+       !(r.reference_kic > 0) ? "no reference"
+       : m.has_paper          ? fmt(100.0 * (m.paper_mean / r.reference_kic - 1.0), 1)
+                              : "not published"});
   }
   return t;
 }
@@ -511,12 +524,25 @@ std::string provenance_lines(const Report& r, bool as_html)
 }
 } // namespace
 
+/// The report's first lines on the reference: the SCB K_IC and its source, or that there is none.
+std::string reference_sentence(const Report& r, bool as_html)
+{
+  if (!(r.reference_kic > 0))
+    return "No reference K_IC (no reference file): the methods are compared with each other "
+           "only; no SCB line, no gap to a straight-notch method" +
+           std::string(r.reference_source.empty() ? "." : " (" + r.reference_source + ").");
+  const std::string v = fmt(r.reference_kic / 1e6, 2);
+  if (as_html)
+    return "Reference K<sub>IC</sub> by SCB: " + v + " MPa m<sup>0.5</sup> (" +
+           html_escape(r.reference_source) + ").";
+  return "Reference K_IC by SCB: " + v + " MPa m^0.5 (" + r.reference_source + ").";
+}
+
 std::string to_markdown(const Report& r)
 {
   std::ostringstream os;
   os << "# CCNBD fracture toughness: comparison report\n\n"
-     << "Specimens: `" << r.set.path << "`. Reference K_IC by SCB: " << fmt(r.reference_kic / 1e6, 2)
-     << " MPa m^0.5 (" << r.reference_source << ").\n\n## Findings\n\n";
+     << "Specimens: `" << r.set.path << "`. " << reference_sentence(r, false) << "\n\n## Findings\n\n";
   for (const auto& x : report_findings(r))
     os << "* " << x << "\n";
   os << "\n## K_IC by specimen and method\n\n"
@@ -555,9 +581,8 @@ std::string to_html(const Report& r)
         "figure svg{max-width:100%;height:auto}\n"
         "figcaption{font-size:14px;color:#444;max-width:900px}\n</style>\n</head>\n<body>\n"
      << "<h1>CCNBD fracture toughness: comparison report</h1>\n<p>Specimens: <code>"
-     << html_escape(r.set.path) << "</code>. Reference K<sub>IC</sub> by SCB: "
-     << fmt(r.reference_kic / 1e6, 2) << " MPa m<sup>0.5</sup> (" << html_escape(r.reference_source)
-     << ").</p>\n<h2>Findings</h2>\n<ul>\n";
+     << html_escape(r.set.path) << "</code>. " << reference_sentence(r, true)
+     << "</p>\n<h2>Findings</h2>\n<ul>\n";
   for (const auto& x : report_findings(r))
     os << "<li>" << html_escape(x) << "</li>\n";
   os << "</ul>\n<h2>K<sub>IC</sub> by specimen and method</h2>\n"

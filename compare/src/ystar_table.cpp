@@ -135,7 +135,7 @@ double alpha1_upper(double alphaB, const TableGrid& grid, const ValidityRange& r
 {
   if (!valid(grid.alpha1_min, alphaB, range))
     throw InputError("ystar table: alphaB = " + g(alphaB) + " admits no valid alpha1 >= " +
-                     g(grid.alpha1_min) + " under " + range.path + " (raise table.alphaB_min)");
+                     g(grid.alpha1_min) + " under " + range.path + ": outside the validity range (check table.alphaB_min and table.alphaB_max)");
   if (valid(grid.alpha1_max, alphaB, range))
     return grid.alpha1_max;
   double lo = grid.alpha1_min, hi = grid.alpha1_max;

@@ -6,7 +6,7 @@
 
 namespace ccnbd::compare
 {
-std::vector<std::string> add_table_ystar(SpecimenSet& set, const YstarTable& t)
+std::vector<std::string> add_table_ystar(SpecimenSet& set, const YstarTable& t, bool with_uv)
 {
   std::vector<std::string> flags;
   const UVFit              uv = fit_uv(t);
@@ -25,10 +25,11 @@ std::vector<std::string> add_table_ystar(SpecimenSet& set, const YstarTable& t)
       continue;
     }
     s.ymin["table"]    = L.ymin;
-    s.ymin["table_uv"] = uv_value(uv, t, s.alpha0, s.alpha1, s.alphaB);
+    if (with_uv)
+      s.ymin["table_uv"] = uv_value(uv, t, s.alpha0, s.alpha1, s.alphaB);
   }
   for (const char* m : {"table", "table_uv"})
-    if (std::find(set.ymin_methods.begin(), set.ymin_methods.end(), m) == set.ymin_methods.end())
+    if ((with_uv || std::string(m) == "table") && std::find(set.ymin_methods.begin(), set.ymin_methods.end(), m) == set.ymin_methods.end())
       set.ymin_methods.push_back(m);
   return flags;
 }

@@ -153,5 +153,5 @@ namespace ccnbd::compare
 /// What ccnbd kic --ystar-table adds to a specimen set: for every specimen inside the table's
 /// range the columns Ymin_table (interpolated) and Ymin_table_uv (the u exp(v alpha1) form);
 /// for one outside, no value and a message naming the bound and the nearest valid geometry.
-std::vector<std::string> add_table_ystar(SpecimenSet& set, const YstarTable& t);
+std::vector<std::string> add_table_ystar(SpecimenSet& set, const YstarTable& t, bool with_uv = true);
 } // namespace ccnbd::compare

@@ -1,0 +1,35 @@
+# The ensembles: ccnbd ystar-table over MPI ranks, stop/kill and resume (ystar_table_ensemble.sh),
+# and bad grids refused before any work.
+find_program(CCNBD_MPIRUN NAMES mpirun mpiexec)
+if(CCNBD_MPIRUN)
+  add_test(NAME cli.ystar_table_np1_np2_resume
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ystar_table_ensemble.sh $<TARGET_FILE:ccnbd>
+                   ${CCNBD_MPIRUN} ${work}/ystar_table_ensemble ${data}/isrm-ccnbd-validity.csv)
+  set_tests_properties(cli.ystar_table_np1_np2_resume PROPERTIES TIMEOUT 600)
+endif()
+ccnbd_cli_test(ystar_table_help RC 0 OUT "validity range.*mpirun.*--max-members.*--held-out"
+               CMD ystar-table --help)
+ccnbd_cli_test(ystar_table_bad_alpha0 RC 2
+               OUT "table.alpha0_max = 0.35 must be <= table.alpha1_min - 0.1 = 0.3"
+               NOFILE ${work}/ystar_table_bad_alpha0/out/ystar_table
+               CMD ystar-table -o out --validity ${data}/isrm-ccnbd-validity.csv
+                   --set table.alpha0_max=0.35)
+ccnbd_cli_test(ystar_table_bad_count RC 2 OUT "table.n_alpha0.*0.*\\[1, 50\\]"
+               NOFILE ${work}/ystar_table_bad_count/out/parameters
+               CMD ystar-table -o out --set table.n_alpha0=0)
+ccnbd_cli_test(ystar_table_mpi_mode_fixed RC 2 OUT "ystar.mpi_mode: fixed to 'serial'"
+               CMD ystar-table -o out --set ystar.mpi_mode=alphas)
+ccnbd_cli_test(ystar_table_no_ligament RC 2
+               OUT "alphaB = 1.05 admits no valid alpha1 >= 0.4 under .*isrm-ccnbd-validity.csv: outside the validity range"
+               NOFILE ${work}/ystar_table_no_ligament/out/parameters
+               CMD ystar-table -o out --validity ${data}/isrm-ccnbd-validity.csv
+                   --references none --set table.alphaB_max=1.3)
+
+# The DEM ensemble: ccnbd gmethod-study under mpirun (each run on one rank), np 1 = np 2.
+if(CCNBD_MPIRUN)
+  add_test(NAME cli.gmethod_study_np1_np2
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gmethod_study_ensemble.sh $<TARGET_FILE:ccnbd>
+                   ${CCNBD_MPIRUN} ${work}/gmethod_study_ensemble
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/ccnbd-tiny.toml)
+  set_tests_properties(cli.gmethod_study_np1_np2 PROPERTIES TIMEOUT 600)
+endif()
