@@ -333,6 +333,10 @@ void add_report(CLI::App& app, Common& common)
         const auto validity_path0 =
             opt->isrm_validity.empty() ? (data_dir / "isrm-ccnbd-validity.csv").string()
                                        : opt->isrm_validity;
+        if (!opt->ystar_table.empty() && !fs::exists(validity_path0))
+          throw InputError("--ystar-table: needs the validity range the table was built on; "
+                           "give --isrm-validity (data/isrm-ccnbd-validity.csv): " +
+                           validity_path0 + " does not exist");
         if (fs::exists(table_path) && fs::exists(validity_path0))
           for (const auto& f : compare::add_table_ystar(
                    set,

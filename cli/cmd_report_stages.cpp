@@ -105,6 +105,9 @@ nlohmann::json compute_isok(const Specimen&            s,
                 num(100 * m.front.residual_fit) + " % after " + std::to_string(m.front.iterations) +
                 " solves (tolerance " + num(100 * fp.real("isok.tolerance")) + " %)" +
                 (m.front.stalled ? ", stalled" : "")}});
+  for (const auto& [a, why] : fam.skipped)
+    flags.push_back({{"flag", "iso-K area not reached"},
+                     {"reason", "alpha_eq " + num(a) + " left out of the fit: " + why}});
   for (const auto& w : b.result.flags)
     flags.push_back({{"flag", w.substr(0, w.find(':'))},
                      {"reason", "alpha_eq " + num(b.alpha_equivalent) + ": " + w}});

@@ -1,4 +1,5 @@
 // The Y*_min table: grid, file and interpolation (ystar_table.hpp).
+#include "ccnbd/core/format.hpp"
 #include "ccnbd/compare/ystar_table.hpp"
 
 #include "ccnbd/core/csv.hpp"
@@ -15,12 +16,6 @@ namespace ccnbd::compare
 {
 namespace
 {
-std::string g(double v, int digits = 6)
-{
-  char b[40];
-  std::snprintf(b, sizeof b, "%.*g", digits, v);
-  return b;
-}
 
 std::vector<double> spaced(double lo, double hi, int n)
 {
@@ -119,23 +114,23 @@ TableGrid table_grid(const ParameterSet& p)
   const auto order = [](const char* lo, double a, const char* hi, double b, int n)
   {
     if (n > 1 && !(a < b))
-      throw InputError(std::string("table.") + lo + " = " + g(a) + " must be < table." + hi +
-                       " = " + g(b));
+      throw InputError(std::string("table.") + lo + " = " + format_g(a) + " must be < table." + hi +
+                       " = " + format_g(b));
   };
   order("alpha0_min", t.alpha0_min, "alpha0_max", t.alpha0_max, t.n_alpha0);
   order("alphaB_min", t.alphaB_min, "alphaB_max", t.alphaB_max, t.n_alphaB);
   order("alpha1_min", t.alpha1_min, "alpha1_max", t.alpha1_max, 2);
   if (t.alpha0_max > t.alpha1_min - 0.1 + 1e-12)
-    throw InputError("table.alpha0_max = " + g(t.alpha0_max) + " must be <= table.alpha1_min - "
-                     "0.1 = " + g(t.alpha1_min - 0.1) + " (a chevron ligament of 0.1 R at least)");
+    throw InputError("table.alpha0_max = " + format_g(t.alpha0_max) + " must be <= table.alpha1_min - "
+                     "0.1 = " + format_g(t.alpha1_min - 0.1) + " (a chevron ligament of 0.1 R at least)");
   return t;
 }
 
 double alpha1_upper(double alphaB, const TableGrid& grid, const ValidityRange& range)
 {
   if (!valid(grid.alpha1_min, alphaB, range))
-    throw InputError("ystar table: alphaB = " + g(alphaB) + " admits no valid alpha1 >= " +
-                     g(grid.alpha1_min) + " under " + range.path + ": outside the validity range (check table.alphaB_min and table.alphaB_max)");
+    throw InputError("ystar table: alphaB = " + format_g(alphaB) + " admits no valid alpha1 >= " +
+                     format_g(grid.alpha1_min) + " under " + range.path + ": outside the validity range (check table.alphaB_min and table.alphaB_max)");
   if (valid(grid.alpha1_max, alphaB, range))
     return grid.alpha1_max;
   double lo = grid.alpha1_min, hi = grid.alpha1_max;
@@ -161,9 +156,9 @@ std::vector<TableMember> table_members(const TableGrid& grid, const ValidityRang
     {
       const double hi = alpha1_upper(aB[iB], grid, range), lo = alpha1_lower(a0[i0], aB[iB], grid);
       if (!(lo < hi))
-        throw InputError("ystar table: alpha0 = " + g(a0[i0]) + ", alphaB = " + g(aB[iB]) +
-                         " leave no alpha1: a circular saw needs alpha1 >= " + g(lo) +
-                         ", the validity range allows alpha1 <= " + g(hi) +
+        throw InputError("ystar table: alpha0 = " + format_g(a0[i0]) + ", alphaB = " + format_g(aB[iB]) +
+                         " leave no alpha1: a circular saw needs alpha1 >= " + format_g(lo) +
+                         ", the validity range allows alpha1 <= " + format_g(hi) +
                          " (lower table.alpha0_max or table.alphaB_max)");
       const int n1 = std::max(grid.n_alpha1_min,
                               int(std::ceil((hi - lo) / grid.alpha1_step - 1e-9)) + 1);
@@ -194,10 +189,10 @@ std::string to_csv(const YstarTable& t)
   for (const auto& c : t.comments)
     os << "# " << c << "\n";
   const auto& d = t.grid;
-  os << "# grid: alpha0 " << g(d.alpha0_min) << " " << g(d.alpha0_max) << " " << d.n_alpha0
-     << "; alphaB " << g(d.alphaB_min) << " " << g(d.alphaB_max) << " " << d.n_alphaB
-     << "; alpha1 " << g(d.alpha1_min) << " " << g(d.alpha1_max) << " " << g(d.alpha1_step) << " "
-     << d.n_alpha1_min << "; R_m " << g(d.R) << "; line_load_N_per_m " << g(d.line_load) << "\n";
+  os << "# grid: alpha0 " << format_g(d.alpha0_min) << " " << format_g(d.alpha0_max) << " " << d.n_alpha0
+     << "; alphaB " << format_g(d.alphaB_min) << " " << format_g(d.alphaB_max) << " " << d.n_alphaB
+     << "; alpha1 " << format_g(d.alpha1_min) << " " << format_g(d.alpha1_max) << " " << format_g(d.alpha1_step) << " "
+     << d.n_alpha1_min << "; R_m " << format_g(d.R) << "; line_load_N_per_m " << format_g(d.line_load) << "\n";
   os << "alpha0,alpha1,alphaB,t,Ymin_energy,alpha_m_energy,Ymin_mid,alpha_m_mid,Ymin_meanK,"
         "alpha_m_meanK,minimum_interior,max_dofs,flags\n";
   for (const auto& r : t.rows)
@@ -205,10 +200,10 @@ std::string to_csv(const YstarTable& t)
     std::string flags;
     for (const auto& f : r.flags)
       flags += (flags.empty() ? "" : "|") + f.substr(0, f.find(':'));
-    os << g(r.member.alpha0, 8) << "," << g(r.member.alpha1, 8) << "," << g(r.member.alphaB, 8)
-       << "," << g(r.member.t, 8) << "," << g(r.ymin_energy, 7) << "," << g(r.alpha_m_energy, 6)
-       << "," << g(r.ymin_mid, 7) << "," << g(r.alpha_m_mid, 6) << "," << g(r.ymin_meanK, 7)
-       << "," << g(r.alpha_m_meanK, 6) << "," << (r.interior ? 1 : 0) << "," << r.max_dofs << ","
+    os << format_g(r.member.alpha0, 8) << "," << format_g(r.member.alpha1, 8) << "," << format_g(r.member.alphaB, 8)
+       << "," << format_g(r.member.t, 8) << "," << format_g(r.ymin_energy, 7) << "," << format_g(r.alpha_m_energy, 6)
+       << "," << format_g(r.ymin_mid, 7) << "," << format_g(r.alpha_m_mid, 6) << "," << format_g(r.ymin_meanK, 7)
+       << "," << format_g(r.alpha_m_meanK, 6) << "," << (r.interior ? 1 : 0) << "," << r.max_dofs << ","
        << (flags.empty() ? "none" : flags) << "\n";
   }
   return os.str();
@@ -285,27 +280,27 @@ YstarTable parse_ystar_table(const std::string& text, const std::string& path,
     {
       if (k >= t.rows.size())
         throw InputError(path + ": " + std::to_string(t.rows.size()) +
-                         " rows do not fill the grid (line alpha0 = " + g(a0[i0]) + ", alphaB = " +
-                         g(aB[iB]) + " missing)");
+                         " rows do not fill the grid (line alpha0 = " + format_g(a0[i0]) + ", alphaB = " +
+                         format_g(aB[iB]) + " missing)");
       std::size_t n1 = 0;
       while (k + n1 < t.rows.size() && std::abs(t.rows[k + n1].member.alpha0 - a0[i0]) < 1e-6 &&
              std::abs(t.rows[k + n1].member.alphaB - aB[iB]) < 1e-6)
         ++n1;
       if (n1 < 2)
         throw InputError(path + ":" + std::to_string(k < c.lines.size() ? c.lines[k] : 0) +
-                         ": expected the line alpha0 = " + g(a0[i0]) + ", alphaB = " + g(aB[iB]) +
+                         ": expected the line alpha0 = " + format_g(a0[i0]) + ", alphaB = " + format_g(aB[iB]) +
                          " with 2 or more alpha1 nodes, found " + std::to_string(n1));
       const double hi = alpha1_upper(aB[iB], t.grid, range);
       const double lo = alpha1_lower(a0[i0], aB[iB], t.grid);
       if (std::abs(t.rows[k].member.alpha1 - lo) > 1e-6)
         throw InputError(path + ":" + std::to_string(c.lines[k]) + ": the line alpha0 = " +
-                         g(a0[i0]) + ", alphaB = " + g(aB[iB]) + " starts at alpha1 = " +
-                         g(t.rows[k].member.alpha1) + ", expected " + g(lo));
+                         format_g(a0[i0]) + ", alphaB = " + format_g(aB[iB]) + " starts at alpha1 = " +
+                         format_g(t.rows[k].member.alpha1) + ", expected " + format_g(lo));
       if (std::abs(t.rows[k + n1 - 1].member.alpha1 - hi) > 1e-6)
         throw InputError(path + ":" + std::to_string(c.lines[k + n1 - 1]) + ": the line alpha0 = " +
-                         g(a0[i0]) + ", alphaB = " + g(aB[iB]) + " ends at alpha1 = " +
-                         g(t.rows[k + n1 - 1].member.alpha1) + ", the validity range " +
-                         range.path + " at " + g(hi) + " (a table of another range)");
+                         format_g(a0[i0]) + ", alphaB = " + format_g(aB[iB]) + " ends at alpha1 = " +
+                         format_g(t.rows[k + n1 - 1].member.alpha1) + ", the validity range " +
+                         range.path + " at " + format_g(hi) + " (a table of another range)");
       for (std::size_t j = 0; j < n1; ++j)
       {
         auto& m = t.rows[k + j].member;
@@ -345,8 +340,8 @@ TableLookup ystar_table_value(const YstarTable& t, double alpha0, double alpha1,
   const auto out_of = [&](const char* name, double v, double lo, double hi)
   {
     if (v < lo - 1e-9 || v > hi + 1e-9)
-      why.push_back(std::string(name) + " = " + g(v, 4) + " outside [" + g(lo, 4) + ", " +
-                    g(hi, 4) + "]");
+      why.push_back(std::string(name) + " = " + format_g(v, 4) + " outside [" + format_g(lo, 4) + ", " +
+                    format_g(hi, 4) + "]");
   };
   out_of("alpha0", alpha0, G.alpha0_min, G.alpha0_max);
   out_of("alphaB", alphaB, G.alphaB_min, G.alphaB_max);

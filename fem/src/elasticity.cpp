@@ -67,6 +67,25 @@ int mpi_rank()
   return r;
 }
 
+std::vector<std::string> mpi_allgather(const std::string& mine)
+{
+  ensure_mpi();
+  int n = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  int              len = int(mine.size());
+  std::vector<int> lens(n), offs(n, 0);
+  MPI_Allgather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  for (int r = 1; r < n; ++r)
+    offs[r] = offs[r - 1] + lens[r - 1];
+  std::string all(std::size_t(offs[n - 1] + lens[n - 1]), '\0');
+  MPI_Allgatherv(
+      mine.data(), len, MPI_CHAR, all.data(), lens.data(), offs.data(), MPI_CHAR, MPI_COMM_WORLD);
+  std::vector<std::string> parts;
+  for (int r = 0; r < n; ++r)
+    parts.push_back(all.substr(std::size_t(offs[r]), std::size_t(lens[r])));
+  return parts;
+}
+
 int mpi_size()
 {
   ensure_mpi();

@@ -400,8 +400,28 @@ IsoKFamily compute_isok_family(const CurvedFrontSetup&    c,
     m.alpha_equivalent = alphas[k];
     // the previous front's shape scaled to the new ligament width (shifting it along x to the
     // new area tilted its end segment past the saw-cut edge at alpha 0.58 of the 6-area family)
-    m.front = relax_iso_k(
-      prob, prev.empty() ? straight : scaled_front_start(g, prev, alphas[k]), A, o, name.str());
+    try
+    {
+      m.front = relax_iso_k(
+        prob, prev.empty() ? straight : scaled_front_start(g, prev, alphas[k]), A, o, name.str());
+    }
+    catch (const InputError& e) // GeometryError too: this area cannot hold an iso-K front
+    {
+      if (prev.empty())
+      {
+        fam.skipped.push_back({alphas[k], e.what()});
+        continue;
+      }
+      try // once more from the straight front instead of the previous area's shape
+      {
+        m.front = relax_iso_k(prob, straight, A, o, name.str() + "_straight_start");
+      }
+      catch (const InputError& e2)
+      {
+        fam.skipped.push_back({alphas[k], e2.what()});
+        continue;
+      }
+    }
     m.result           = *last;
     fam.solves += m.front.iterations;
     if (!m.front.converged)
@@ -413,6 +433,15 @@ IsoKFamily compute_isok_family(const CurvedFrontSetup&    c,
       ++fam.solves;
     }
     fam.members.push_back(m);
+  }
+  if (fam.members.size() < 3)
+  {
+    std::string why;
+    for (const auto& [a, w] : fam.skipped)
+      why += "; alpha " + num(a) + ": " + w;
+    throw InputError("iso-K: " + std::to_string(fam.members.size()) + " of " +
+                     std::to_string(alphas.size()) +
+                     " areas reached, a fitted minimum needs 3" + why);
   }
   std::vector<double> al, yi, ys;
   for (const auto& m : fam.members)
@@ -476,6 +505,9 @@ nlohmann::json to_json(const IsoKFamily& f)
       {"ymin", f.stca_min.ymin}, {"alpha_m", f.stca_min.alpha_m}, {"fitted", f.stca_min.interior}};
   j["solves"]        = f.solves;
   j["not_converged"] = f.not_converged;
+  j["skipped_areas"] = nlohmann::json::array();
+  for (const auto& [a, why] : f.skipped)
+    j["skipped_areas"].push_back({{"alpha_equivalent", a}, {"why", why}});
   j["wall_s"]        = f.wall_s;
   return j;
 }

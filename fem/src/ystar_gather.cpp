@@ -11,24 +11,6 @@ namespace ccnbd::fem
 {
 namespace
 {
-std::vector<std::string> allgather(const std::string& mine)
-{
-  int n = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
-  int              len = int(mine.size());
-  std::vector<int> lens(n), offs(n, 0);
-  MPI_Allgather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, MPI_COMM_WORLD);
-  for (int r = 1; r < n; ++r)
-    offs[r] = offs[r - 1] + lens[r - 1];
-  std::string all(std::size_t(offs[n - 1] + lens[n - 1]), '\0');
-  MPI_Allgatherv(
-      mine.data(), len, MPI_CHAR, all.data(), lens.data(), offs.data(), MPI_CHAR, MPI_COMM_WORLD);
-  std::vector<std::string> parts;
-  for (int r = 0; r < n; ++r)
-    parts.push_back(all.substr(std::size_t(offs[r]), std::size_t(lens[r])));
-  return parts;
-}
-
 // One solved crack length as JSON (doubles round-trip exactly through nlohmann's dump), to
 // gather the curve of an alpha-parallel run.
 nlohmann::json point_to_json(const AlphaPoint& p)
@@ -36,7 +18,7 @@ nlohmann::json point_to_json(const AlphaPoint& p)
   nlohmann::json j = {{"n", {p.alpha, p.a, p.b, p.Y_energy, p.Y_mid, p.Y_meanK, p.Y_compliance,
                              p.G_avg, p.U_model, p.int_J, p.ring_spread, p.t_mesh, p.t_read,
                              p.t_setup, p.t_assemble, p.t_precondition, p.t_solve, p.t_integrals,
-                             p.t_total, p.G_morph, p.Y_morph, p.t_morph, p.G_morph_ref}},
+                             p.t_total, p.G_morph, p.Y_morph, p.t_morph, p.G_morph_ref, p.G_compliance}},
                       {"i", {p.n_dofs, p.n_cells, std::size_t(p.iterations), std::size_t(p.converged),
                              std::size_t(p.amg_nodal)}},
                       {"flags", p.flags}};
@@ -58,7 +40,7 @@ AlphaPoint point_from_json(const nlohmann::json& j)
   double* d[] = {&p.alpha, &p.a, &p.b, &p.Y_energy, &p.Y_mid, &p.Y_meanK, &p.Y_compliance,
                  &p.G_avg, &p.U_model, &p.int_J, &p.ring_spread, &p.t_mesh, &p.t_read,
                  &p.t_setup, &p.t_assemble, &p.t_precondition, &p.t_solve, &p.t_integrals,
-                 &p.t_total, &p.G_morph, &p.Y_morph, &p.t_morph, &p.G_morph_ref};
+                 &p.t_total, &p.G_morph, &p.Y_morph, &p.t_morph, &p.G_morph_ref, &p.G_compliance};
   for (std::size_t k = 0; k < std::size(d); ++k)
     *d[k] = n.at(k).get<double>();
   const auto& i = j.at("i");
@@ -100,7 +82,7 @@ std::vector<AlphaPoint> allgather_curve(const std::vector<AlphaPoint>& mine)
   for (const auto& p : mine)
     packed_points.push_back(point_to_json(p).dump());
   std::vector<AlphaPoint> curve;
-  for (const auto& part : allgather(nlohmann::json(packed_points).dump()))
+  for (const auto& part : mpi_allgather(nlohmann::json(packed_points).dump()))
     for (const auto& sp : nlohmann::json::parse(part))
       curve.push_back(point_from_json(nlohmann::json::parse(sp.get<std::string>())));
   std::sort(curve.begin(),

@@ -23,24 +23,6 @@ std::string member_path(const std::string& folder, const std::string& id, const 
   return (std::filesystem::path(folder) / (id + ext)).string();
 }
 
-/// All ranks' strings, in rank order, on every rank.
-std::vector<std::string> allgather(const std::string& mine)
-{
-  int n = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
-  int              len = int(mine.size());
-  std::vector<int> lens(n), offs(n, 0);
-  MPI_Allgather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, MPI_COMM_WORLD);
-  for (int r = 1; r < n; ++r)
-    offs[r] = offs[r - 1] + lens[r - 1];
-  std::string all(std::size_t(offs[n - 1] + lens[n - 1]), '\0');
-  MPI_Allgatherv(mine.data(), len, MPI_CHAR, all.data(), lens.data(), offs.data(), MPI_CHAR,
-                 MPI_COMM_WORLD);
-  std::vector<std::string> out;
-  for (int r = 0; r < n; ++r)
-    out.push_back(all.substr(std::size_t(offs[r]), std::size_t(lens[r])));
-  return out;
-}
 } // namespace
 
 double process_cpu_seconds()
@@ -151,7 +133,7 @@ EnsembleReport run_ensemble(const std::vector<EnsembleMember>&                me
   long total = 0;
   MPI_Allreduce(&computed_here, &total, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
   rep.n_computed = std::size_t(total);
-  for (const auto& s : allgather(failed_here))
+  for (const auto& s : fem::mpi_allgather(failed_here))
   {
     std::stringstream ss(s);
     for (std::string line; std::getline(ss, line);)

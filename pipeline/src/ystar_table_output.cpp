@@ -1,5 +1,6 @@
 // The outputs of ccnbd ystar-table: CSV tables, the JSON summary and the charts
 // (ystar_table_run.hpp).
+#include "ccnbd/core/format.hpp"
 #include "ccnbd/core/output.hpp"
 #include "ccnbd/core/png.hpp"
 #include "ccnbd/core/svg_plot.hpp"
@@ -16,12 +17,6 @@ namespace ccnbd::pipeline
 {
 namespace
 {
-std::string g(double v, int digits = 6)
-{
-  char b[40];
-  std::snprintf(b, sizeof b, "%.*g", digits, v);
-  return b;
-}
 
 std::string join(const std::vector<std::string>& v)
 {
@@ -69,11 +64,11 @@ std::string checks_csv(const std::vector<HeldOutRow>& rows, const std::vector<Sp
     for (const auto& s : refs)
       if (s.name == r.name && s.ymin.count("wang2013"))
         wang = s.ymin.at("wang2013");
-    const auto err = [&](double v) { return v > 0 ? g(v / r.direct - 1, 4) : std::string("nan"); };
-    os << r.name << "," << g(r.alpha0, 6) << "," << g(r.alpha1, 6) << "," << g(r.alphaB, 6) << ","
-       << g(r.direct, 6) << "," << (r.table > 0 ? g(r.table, 6) : "nan") << "," << err(r.table)
-       << "," << g(r.uv, 6) << "," << err(r.uv) << "," << g(r.smooth, 6) << "," << err(r.smooth)
-       << "," << (wang > 0 ? g(wang, 4) : "nan") << "," << join(r.flags) << "\n";
+    const auto err = [&](double v) { return v > 0 ? format_g(v / r.direct - 1, 4) : std::string("nan"); };
+    os << r.name << "," << format_g(r.alpha0, 6) << "," << format_g(r.alpha1, 6) << "," << format_g(r.alphaB, 6) << ","
+       << format_g(r.direct, 6) << "," << (r.table > 0 ? format_g(r.table, 6) : "nan") << "," << err(r.table)
+       << "," << format_g(r.uv, 6) << "," << err(r.uv) << "," << format_g(r.smooth, 6) << "," << err(r.smooth)
+       << "," << (wang > 0 ? format_g(wang, 4) : "nan") << "," << join(r.flags) << "\n";
   }
   return os.str();
 }
@@ -95,13 +90,13 @@ void write_charts(const TableRunResult& r, const TableRunOptions& opt, const std
   for (std::size_t k = 0; k < aB.size(); ++k)
   {
     svg::Plot p;
-    p.title  = "Y*_min (energy-averaged, STCA, FEM) at alphaB = " + g(aB[k], 4);
+    p.title  = "Y*_min (energy-averaged, STCA, FEM) at alphaB = " + format_g(aB[k], 4);
     p.xlabel = "alpha1 = a1/R";
     p.ylabel = "Y*_min";
     for (std::size_t i = 0; i < a0.size(); ++i)
     {
       svg::Series s;
-      s.label = "alpha0 = " + g(a0[i], 3);
+      s.label = "alpha0 = " + format_g(a0[i], 3);
       s.style = svg::Series::Style::line_points;
       for (const auto& row : T.rows)
         if (row.member.i0 == int(i) && row.member.iB == int(k))
@@ -114,7 +109,7 @@ void write_charts(const TableRunResult& r, const TableRunOptions& opt, const std
     if (k == near && !r.references.empty())
     {
       svg::Series ours, wang;
-      ours.label = "Dazhou specimens, ccnbd ystar direct (alphaB " + g(ref_aB, 3) + ")";
+      ours.label = "Dazhou specimens, ccnbd ystar direct (alphaB " + format_g(ref_aB, 3) + ")";
       wang.label = "Dazhou specimens, Wang et al. 2013";
       ours.style = wang.style = svg::Series::Style::points;
       ours.color = "#000000";
@@ -177,16 +172,16 @@ nlohmann::json write_ystar_table_outputs(const TableRunResult& r, const TableRun
   uv << "# Y*_min = u exp(v alpha1) (ISRM form), least squares on ln Y*_min along each line\n"
         "alpha0,alphaB,u,v,n_nodes,max_relative_error,rms_relative_error\n";
   for (const auto& L : r.uv.lines)
-    uv << g(L.alpha0, 6) << "," << g(L.alphaB, 6) << "," << g(L.u, 7) << "," << g(L.v, 7) << ","
-       << L.n << "," << g(L.max_error, 4) << "," << g(L.rms_error, 4) << "\n";
+    uv << format_g(L.alpha0, 6) << "," << format_g(L.alphaB, 6) << "," << format_g(L.u, 7) << "," << format_g(L.v, 7) << ","
+       << L.n << "," << format_g(L.max_error, 4) << "," << format_g(L.rms_error, 4) << "\n";
   write_file_atomic((out / "uv_table.csv").string(), uv.str());
   std::ostringstream cost;
   cost << "# CPU and wall time of each geometry (one MPI rank each; differ from run to run)\n"
           "alpha0,alpha1,alphaB,max_dofs,cpu_s,wall_s\n";
   for (const auto& row : r.table.rows)
-    cost << g(row.member.alpha0, 8) << "," << g(row.member.alpha1, 8) << ","
-         << g(row.member.alphaB, 8) << "," << row.max_dofs << "," << g(row.cpu_s, 5) << ","
-         << g(row.wall_s, 5) << "\n";
+    cost << format_g(row.member.alpha0, 8) << "," << format_g(row.member.alpha1, 8) << ","
+         << format_g(row.member.alphaB, 8) << "," << row.max_dofs << "," << format_g(row.cpu_s, 5) << ","
+         << format_g(row.wall_s, 5) << "\n";
   write_file_atomic((out / "ystar_table_cost.csv").string(), cost.str());
   write_file_atomic((out / "held_out.csv").string(), checks_csv(r.held_out, opt.references));
   write_file_atomic((out / "references.csv").string(), checks_csv(r.references, opt.references));

@@ -1,4 +1,5 @@
 // ccnbd ystar-table as an MPI ensemble (ystar_table_run.hpp).
+#include "ccnbd/core/format.hpp"
 #include "ccnbd/pipeline/ystar_table_run.hpp"
 
 #include "ccnbd/core/error.hpp"
@@ -23,12 +24,6 @@ namespace
 /// Bumped whenever a member's computation changes meaning: older member files are recomputed.
 constexpr const char* member_format = "ystar-table-member 1";
 
-std::string g(double v, int digits = 6)
-{
-  char b[40];
-  std::snprintf(b, sizeof b, "%.*g", digits, v);
-  return b;
-}
 
 // A member: ccnbd ystar on this rank alone (fem/ystar.hpp), reduced to what the table keeps.
 // Its flags are those of the crack lengths the fitted minimum uses (the 5 around the smallest

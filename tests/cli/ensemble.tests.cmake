@@ -33,3 +33,32 @@ if(CCNBD_MPIRUN)
                    ${CMAKE_CURRENT_SOURCE_DIR}/data/ccnbd-tiny.toml)
   set_tests_properties(cli.gmethod_study_np1_np2 PROPERTIES TIMEOUT 600)
 endif()
+
+# The shipped table in use: ccnbd kic --ystar-table on the Dazhou specimens (inside the range) and
+# on a specimen outside it (flagged with its nearest valid geometry, no table K_IC), and a lab's
+# own file through the report with no reference file beside it (tests/cli/data/lab/).
+set(ystar_table ${data}/ccnbd-ystar-table.csv)
+ccnbd_cli_test(kic_ystar_table RC 0 OUT "C-8 +table +1\\.1[0-9]+ +0\\.7[0-9].*C-8 +table_uv +1\\.1"
+               FILE ${work}/kic_ystar_table/kic.json
+               CMD kic --specimens ${data}/dazhou-ccnbd.csv --ystar-table ${ystar_table}
+                   --validity ${data}/isrm-ccnbd-validity.csv --json ${work}/kic_ystar_table/kic.json)
+ccnbd_cli_test(kic_ystar_table_outside RC 0
+               OUT "specimen X-1 is outside the Y\\* table's range \\(alpha1 = 0\\.85 outside \\[0\\.4[0-9]*, 0\\.8\\]\\); nearest valid geometry alpha0 = 0\\.2000, alpha1 = 0\\.8000, alphaB = 0\\.9000"
+               CMD kic --specimens ${CMAKE_CURRENT_SOURCE_DIR}/data/lab/outside.csv
+                   --ystar-table ${ystar_table} --validity ${data}/isrm-ccnbd-validity.csv)
+ccnbd_cli_test(report_lab_file_no_reference RC 0
+               OUT "wrote .*report.html"
+               FILE ${work}/report_lab_file_no_reference/out/report.md
+               CMD report --specimens ${CMAKE_CURRENT_SOURCE_DIR}/data/lab/lab-ccnbd.csv
+                   --methods table --ystar-table ${ystar_table}
+                   --isrm-validity ${data}/isrm-ccnbd-validity.csv --out out --no-png)
+add_test(NAME cli.report_lab_file_says_no_reference
+         COMMAND grep -c "No reference K_IC (no reference file)"
+                 ${work}/report_lab_file_no_reference/out/report.md)
+set_tests_properties(cli.report_lab_file_says_no_reference PROPERTIES
+                     DEPENDS cli.report_lab_file_no_reference PASS_REGULAR_EXPRESSION "^1")
+ccnbd_cli_test(report_table_needs_validity RC 2
+               OUT "--ystar-table: needs the validity range the table was built on"
+               NOFILE ${work}/report_table_needs_validity/out/report
+               CMD report --specimens ${CMAKE_CURRENT_SOURCE_DIR}/data/lab/lab-ccnbd.csv
+                   --methods table --ystar-table ${ystar_table} --out out)

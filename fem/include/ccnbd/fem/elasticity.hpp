@@ -38,6 +38,8 @@ void write_displacement_vtu(const dealii::DoFHandler<3, 3>& dof, const dealii::M
 /// Makes sure MPI is initialised (MPI_Init on first use, MPI_Finalize at exit).
 void ensure_mpi();
 int  mpi_rank();
+/// Every rank's string, in rank order, on every rank (collective on MPI_COMM_WORLD).
+std::vector<std::string> mpi_allgather(const std::string& mine);
 int  mpi_size();
 
 struct Material

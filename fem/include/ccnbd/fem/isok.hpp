@@ -114,6 +114,9 @@ struct IsoKFamily
   double                        area_at_iso_min = 0; ///< ligament area of the iso-K minimum [m^2]
   int                           solves = 0, not_converged = 0;
   double                        wall_s = 0;
+  /// areas whose iso-K front could not be reached (alpha, why): left out of the fit and flagged;
+  /// the family fails only when fewer than 3 areas remain (short chevron ligaments, issue 27)
+  std::vector<std::pair<double, std::string>> skipped;
 };
 
 /// The K-problem of the CCNBD 1/8 model (nodes from z = 0 to the upper saw-cut edge);
