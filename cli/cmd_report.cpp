@@ -455,6 +455,10 @@ void add_report(CLI::App& app, Common& common)
           }
           methods.push_back(*m);
         }
+        for (auto& m : methods)
+          if (m.key == "table")
+            m.source = "Eq. 1 with Y*_min interpolated in the open Y* table " + table_path +
+                       " (ccnbd ystar-table: FEM, STCA, energy-averaged; docs/fem-ystar-table.md)";
         compare::MethodContext ctx;
         ctx.out_dir   = opt->out;
         ctx.cache_dir = opt->out + "/cache";

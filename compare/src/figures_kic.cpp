@@ -244,11 +244,13 @@ Figure kic_by_method_figure(const Report& r)
       csv.str(),
       "K_IC of each specimen by each method that ran (error bar on a cell: its 95 % interval, "
       "where the method has one: the DEM G-method's over its packing seeds and regressions), "
-      "with the mean and standard deviation over the specimens (error bar) per method, the "
-      "values published by Xu et al. (grey) and the SCB reference "
-      "(dashed). The axis (top " +
-          fmt(axis.top, 2) +
-          " MPa m^0.5) is set by the unflagged values, the paper's and the SCB line; a bar above " +
+      "with the mean and standard deviation over the specimens (error bar) per method" +
+          std::string(r.reference_kic > 0
+                          ? ", the values published by Xu et al. (grey) and the SCB reference "
+                            "(dashed)"
+                          : " (no reference K_IC: no SCB line)") +
+          ". The axis (top " + fmt(axis.top, 2) + " MPa m^0.5) is set by the unflagged values" +
+          (r.reference_kic > 0 ? ", the paper's and the SCB line" : "") + "; a bar above " +
           fmt(axis.outlier_above, 2) + " MPa m^0.5 is clipped at the top (triangle), its value written" +
           (clip_text.tellp() > 0 ? ": " + clip_text.str() : std::string(": none")) + ".");
 }

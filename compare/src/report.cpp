@@ -524,6 +524,15 @@ std::string provenance_lines(const Report& r, bool as_html)
 }
 } // namespace
 
+/// Whether any method has published values for these specimens (the 'paper' columns).
+bool any_paper(const Report& r)
+{
+  for (const auto& m : r.summary)
+    if (m.has_paper)
+      return true;
+  return false;
+}
+
 /// The report's first lines on the reference: the SCB K_IC and its source, or that there is none.
 std::string reference_sentence(const Report& r, bool as_html)
 {
@@ -546,9 +555,9 @@ std::string to_markdown(const Report& r)
   for (const auto& x : report_findings(r))
     os << "* " << x << "\n";
   os << "\n## K_IC by specimen and method\n\n"
-     << markdown(specimen_table(r)) << "\n## Summary against the SCB reference\n\n"
+     << markdown(specimen_table(r)) << "\n## Summary" << (r.reference_kic > 0 ? " against the SCB reference" : "") << "\n\n"
      << markdown(summary_table(r))
-     << "\n'paper' columns: the values published by Xu et al. for the same specimens.\n\n"
+     << (any_paper(r) ? "\n'paper' columns: the values published by Xu et al. for the same specimens.\n\n" : "\n")
      << "## Methods\n\n" << methods_text(r, false) << "\n## Figures\n\n";
   for (const auto& f : r.figures)
   {
@@ -586,9 +595,9 @@ std::string to_html(const Report& r)
   for (const auto& x : report_findings(r))
     os << "<li>" << html_escape(x) << "</li>\n";
   os << "</ul>\n<h2>K<sub>IC</sub> by specimen and method</h2>\n"
-     << html(specimen_table(r)) << "<h2>Summary against the SCB reference</h2>\n"
+     << html(specimen_table(r)) << "<h2>Summary" << (r.reference_kic > 0 ? " against the SCB reference" : "") << "</h2>\n"
      << html(summary_table(r))
-     << "<p>'paper' columns: the values published by Xu et al. for the same specimens.</p>\n"
+     << (any_paper(r) ? "<p>'paper' columns: the values published by Xu et al. for the same specimens.</p>\n" : "")
      << "<h2>Methods</h2>\n<ul>\n" << methods_text(r, true) << "</ul>\n<h2>Figures</h2>\n";
   for (std::size_t i = 0; i < r.figures.size(); ++i)
   {

@@ -90,7 +90,7 @@ void write_charts(const TableRunResult& r, const TableRunOptions& opt, const std
   for (std::size_t k = 0; k < aB.size(); ++k)
   {
     svg::Plot p;
-    p.title  = "Y*_min (energy-averaged, STCA, FEM) at alphaB = " + format_g(aB[k], 4);
+    p.title  = "Y*_min (STCA, energy-averaged), alphaB = " + format_g(aB[k], 4);
     p.xlabel = "alpha1 = a1/R";
     p.ylabel = "Y*_min";
     for (std::size_t i = 0; i < a0.size(); ++i)
@@ -109,11 +109,11 @@ void write_charts(const TableRunResult& r, const TableRunOptions& opt, const std
     if (k == near && !r.references.empty())
     {
       svg::Series ours, wang;
-      ours.label = "Dazhou specimens, ccnbd ystar direct (alphaB " + format_g(ref_aB, 3) + ")";
-      wang.label = "Dazhou specimens, Wang et al. 2013";
+      ours.label = "Dazhou, ours (aB " + format_g(ref_aB, 3) + ")";
+      wang.label = "Dazhou, Wang 2013";
       ours.style = wang.style = svg::Series::Style::points;
       ours.color = "#000000";
-      wang.color = "#d62728";
+      wang.color = "#e377c2";
       for (const auto& h : r.references)
       {
         ours.x.push_back(h.alpha1);
@@ -128,7 +128,7 @@ void write_charts(const TableRunResult& r, const TableRunOptions& opt, const std
       p.series.push_back(ours);
       if (!wang.x.empty())
         p.series.push_back(wang);
-      p.title += " (nearest node to the Dazhou specimens)";
+      p.title += " (nearest to Dazhou)";
     }
     char name[64];
     std::snprintf(name, sizeof name, "ystar_table_aB_%.4f.svg", aB[k]);
