@@ -230,7 +230,11 @@ TableRunResult run_ystar_table(const TableRunOptions& opt)
   std::error_code ec;
   fs::remove_all(out / "work", ec); // the members' meshes are gone already; the empty folders too
   res.uv     = compare::fit_uv(res.table);
-  res.smooth = compare::fit_smooth(res.table, opt.smooth_degree);
+  // a small table (a test, a subset) cannot carry the requested degree: the highest it can
+  int degree = opt.smooth_degree;
+  while (degree > 1 && (degree + 1) * (degree + 2) * (degree + 3) / 6 > int(res.table.rows.size()))
+    --degree;
+  res.smooth = compare::fit_smooth(res.table, degree);
 
   // 4. the held-out geometries and the references against the table and the closed forms
   for (std::size_t i = 0; i < extra.size(); ++i)
