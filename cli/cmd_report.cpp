@@ -356,18 +356,20 @@ void add_report(CLI::App& app, Common& common)
             const bool file_column = m == "isrm" || m == "wang2013" || m == "table";
             const bool ok = file_column ? std::find(set.ymin_methods.begin(), set.ymin_methods.end(),
                                                     m) != set.ymin_methods.end()
-                            : m == "g_method" ? has_scene
+                            : m == "g_method" || m == "fem_curved" // the DEM's front
+                                ? has_scene || !opt->dem_runs.empty()
                             : m == "cohesive" ? has_scene || opt->sigma_t_MPa > 0
                                               : true;
             (ok ? supported : left).push_back(m);
           }
-          if (!left.empty())
+          if (!left.empty() && opt->worker.empty()) // once, not in every --jobs worker
           {
             std::string l;
             for (const auto& m : left)
               l += (l.empty() ? "" : ", ") + m;
             log::info("report: methods left out, as " + set.path + " and its folder do not "
-                      "support them (no Y* column, table or DEM scene): " + l);
+                      "support them (no Y* column, no Y* table, no DEM scene for the G-method "
+                      "and its critical front): " + l);
           }
           opt->methods = supported;
         }
