@@ -434,14 +434,18 @@ IsoKFamily compute_isok_family(const CurvedFrontSetup&    c,
     }
     fam.members.push_back(m);
   }
-  if (fam.members.size() < 3)
+  // a family of 1 or 2 areas (tests, a cheap report level) is what was asked for; skipped
+  // areas may not leave fewer than min(3, requested) for the fitted minimum
+  if (fam.members.empty() ||
+      (!fam.skipped.empty() && fam.members.size() < std::min<std::size_t>(3, alphas.size())))
   {
     std::string why;
     for (const auto& [a, w] : fam.skipped)
       why += "; alpha " + num(a) + ": " + w;
     throw InputError("iso-K: " + std::to_string(fam.members.size()) + " of " +
                      std::to_string(alphas.size()) +
-                     " areas reached, a fitted minimum needs 3" + why);
+                     " areas reached, a fitted minimum needs " +
+                     std::to_string(std::min<std::size_t>(3, alphas.size())) + why);
   }
   std::vector<double> al, yi, ys;
   for (const auto& m : fam.members)

@@ -115,7 +115,8 @@ struct IsoKFamily
   int                           solves = 0, not_converged = 0;
   double                        wall_s = 0;
   /// areas whose iso-K front could not be reached (alpha, why): left out of the fit and flagged;
-  /// the family fails only when fewer than 3 areas remain (short chevron ligaments, issue 27)
+  /// the family fails only when skipped areas leave fewer than min(3, requested) (short chevron
+  /// ligaments, issue 27)
   std::vector<std::pair<double, std::string>> skipped;
 };
 
