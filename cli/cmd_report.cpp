@@ -397,10 +397,7 @@ void add_report(CLI::App& app, Common& common)
 
         // The ISRM table's validity range: specimens outside it are flagged, not refused.
         std::map<std::string, compare::ValidityRange> validity;
-        const auto validity_path =
-            opt->isrm_validity.empty()
-                ? (fs::path(opt->specimens).parent_path() / "isrm-ccnbd-validity.csv").string()
-                : opt->isrm_validity;
+        const auto& validity_path = validity_path0; // the same file the Y* table was read with
         if (!opt->isrm_validity.empty() || fs::exists(validity_path))
           validity["isrm"] = compare::read_validity_range(validity_path);
         opt->cohesive.sigma_t_Pa = 1e6 * (opt->sigma_t_MPa > 0 ? opt->sigma_t_MPa : 8.0);

@@ -135,18 +135,16 @@ double uniform(std::mt19937& rng) { return (double(rng()) + 0.5) / 4294967296.0;
 
 void table_member_defaults(ParameterSet& fp)
 {
-  if (!fp.entries().empty())
+  // the table's own defaults, where a parameter file did not set the key
+  const auto set_default = [&](const char* key, const char* value)
   {
-    const auto set_default = [&](const char* key, const char* value)
-    {
-      for (const auto& e : fp.entries())
-        if (e.name == key && !e.set_by_file)
-          fp.set(key, value, "ystar-table default");
-    };
-    set_default("ystar.n_alpha", "10");
-    set_default("ystar.morph_check", "0");
-    set_default("ystar.compliance", "off"); // two more solves per crack length; not tabulated
-  }
+    for (const auto& e : fp.entries())
+      if (e.name == key && !e.set_by_file)
+        fp.set(key, value, "ystar-table default");
+  };
+  set_default("ystar.n_alpha", "10");
+  set_default("ystar.morph_check", "0");
+  set_default("ystar.compliance", "off"); // two more solves per crack length; not tabulated
   fp.set("ystar.mpi_mode", "serial", "ystar-table (each member on one rank)");
 }
 
@@ -198,20 +196,23 @@ TableRunResult run_ystar_table(const TableRunOptions& opt)
     extra_members.push_back({s.name, member_key(s, opt.fem_params, opt.mesh_params)});
 
   // 2. the ensembles (every rank; one file per member)
-  const auto compute = [&](const std::vector<Specimen>& ss, const char* sub)
+  const auto compute = [&](const std::vector<Specimen>& ss)
   {
-    return [&, sub](std::size_t i)
-    { return compute_member(ss[i], opt.fem_params, opt.mesh_params, (out / "work" / ss[i].name).string()); };
+    return [&opt, &out, list = &ss](std::size_t i)
+    {
+      const Specimen& s = (*list)[i];
+      return compute_member(s, opt.fem_params, opt.mesh_params, (out / "work" / s.name).string());
+    };
   };
   EnsembleOptions eo;
   eo.folder        = (out / "members").string();
   eo.max_new       = opt.max_new;
   eo.label         = "ystar-table grid";
-  res.grid_report  = run_ensemble(members, compute(specimens, "members"), eo);
+  res.grid_report  = run_ensemble(members, compute(specimens), eo);
   eo.folder        = (out / "checks").string();
   eo.max_new       = opt.max_new < 0 ? -1 : std::max<long>(0, opt.max_new - long(res.grid_report.n_computed));
   eo.label         = "ystar-table checks";
-  res.extra_report = run_ensemble(extra_members, compute(extra, "checks"), eo);
+  res.extra_report = run_ensemble(extra_members, compute(extra), eo);
   res.complete     = res.grid_report.complete && res.extra_report.complete;
   if (!res.complete)
     return res;
