@@ -20,6 +20,7 @@
 #include "ccnbd/fem/ystar.hpp"
 #include "ccnbd/meshes/ccnbd_mesh.hpp"
 #include "ccnbd/meshes/crack_front.hpp"
+#include "ccnbd/pipeline/ensemble.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -362,7 +363,7 @@ void add_report(CLI::App& app, Common& common)
                                               : true;
             (ok ? supported : left).push_back(m);
           }
-          if (!left.empty() && opt->worker.empty()) // once, not in every --jobs worker
+          if (!left.empty() && opt->worker.empty() && fem::mpi_rank() == 0) // once
           {
             std::string l;
             for (const auto& m : left)
@@ -467,8 +468,13 @@ void add_report(CLI::App& app, Common& common)
                                       [](auto& x) { return x.key == "cohesive"; });
         if (coh != methods.end() && brazilian && material.calibrated)
         {
-          const auto b = report_stage::dem_brazilian_strength(opt->dem_scene, material,
-                                                              ctx.cache_dir, opt->threads);
+          report_stage::BrazilianStrength b;
+          pipeline::root_first( // under mpirun: rank 0 runs it, the others find it in the cache
+              [&]
+              {
+                b = report_stage::dem_brazilian_strength(opt->dem_scene, material, ctx.cache_dir,
+                                                         opt->threads);
+              });
           opt->cohesive.sigma_t_Pa      = b.sigma_t;
           opt->cohesive.sigma_t_assumed = false;
           opt->cohesive.sigma_t_run     = {{"run_dir", b.run_dir},
@@ -486,30 +492,63 @@ void add_report(CLI::App& app, Common& common)
           *coh = report_stage::cohesive_stage(opt->cohesive);
         }
         ctx.threads   = opt->threads;
-        if (!opt->worker.empty()) // one specimen's stages into the cache (--jobs), nothing else
+        // The stages of one specimen into the cache (a --jobs worker, an MPI rank's member).
+        const auto stages_of = [&](const std::string& name)
         {
           SpecimenSet one = set;
           one.specimens.clear();
           for (const auto& s : set.specimens)
-            if (s.name == opt->worker)
+            if (s.name == name)
               one.specimens.push_back(s);
           if (one.specimens.empty())
-            throw InputError("--worker: specimen '" + opt->worker + "' is not in " + set.path);
+            throw InputError("--worker: specimen '" + name + "' is not in " + set.path);
+          fem::RankLocalScope local; // its FEM on this process's rank alone
           compare::build_report(one, methods, scb.value, scb.source, ctx);
-          return;
-        }
-        if (opt->jobs > 1 && set.specimens.size() > 1)
+        };
+        if (!opt->worker.empty()) // one specimen's stages into the cache (--jobs), nothing else
+          return stages_of(opt->worker);
+        std::vector<std::string> names;
+        for (const auto& s : set.specimens)
+          names.push_back(s.name);
+        const int ranks = fem::mpi_size(), rank = fem::mpi_rank();
+        if (ranks > 1)
         {
-          std::vector<std::string> names;
-          for (const auto& s : set.specimens)
-            names.push_back(s.name);
+          // Under mpirun the specimens are the members of an ensemble: rank r runs the stages of
+          // specimens r, r + N, ... into the cache (FEM on its rank alone, DEM on its --threads),
+          // then rank 0 assembles the report from the cache. A stage's result depends only on its
+          // inputs (its cache key), so the report is the same for any N.
+          if (rank == 0)
+            log::info("report: the stages of " + std::to_string(names.size()) +
+                      " specimens shared out over " + std::to_string(ranks) + " MPI ranks" +
+                      (opt->jobs > 1 ? " (--jobs is not used under mpirun)" : ""));
+          const auto outcomes = pipeline::share_out(
+              names.size(),
+              [&](std::size_t i) -> nlohmann::json
+              {
+                stages_of(names[i]);
+                return nullptr;
+              },
+              "report stages");
+          if (rank != 0)
+            return;
+          for (std::size_t i = 0; i < names.size(); ++i)
+            if (outcomes[i].failed())
+              log::warning("report: the stages of " + names[i] + " failed on their rank (" +
+                           outcomes[i].error + "); its missing stages run again on rank 0");
+        }
+        else if (opt->jobs > 1 && set.specimens.size() > 1)
+        {
           log::info("report: the stages of " + std::to_string(names.size()) + " specimens in " +
                     std::to_string(opt->jobs) + " worker processes");
           for (const auto& f : report_stage::run_report_workers(names, opt->jobs))
             log::warning("report: the worker of " + f +
                          " failed; its missing stages run again in this process");
         }
-        auto report = compare::build_report(set, methods, scb.value, scb.source, ctx);
+        compare::Report report;
+        {
+          fem::RankLocalScope local; // rank 0 alone (the cache holds the other ranks' stages)
+          report = compare::build_report(set, methods, scb.value, scb.source, ctx);
+        }
         report.machine = compare::this_machine(fem::backend_versions());
         report.inputs  = {{"specimen file", fs::absolute(opt->specimens).string()},
                           {"reference values", have_refs ? fs::absolute(ref_path).string()

@@ -524,10 +524,10 @@ CurvedFrontResult curved_front_ystar(const CurvedFrontSetup&    c,
   req.msh_path        = (std::filesystem::path(c.workdir) / (name + ".msh")).string();
   const auto        tm = std::chrono::steady_clock::now();
   meshes::MeshInfo  info;
-  if (mpi_rank() == 0)
+  if (model_rank() == 0)
     info = meshes::generate_ccnbd_mesh(req);
-  MPI_Barrier(MPI_COMM_WORLD);
-  if (mpi_rank() != 0)
+  model_barrier();
+  if (model_rank() != 0)
     info = meshes::read_mesh_info(meshes::sidecar_path(req.msh_path));
   const double t_mesh = seconds_since(tm);
 

@@ -94,6 +94,45 @@ int mpi_size()
   return s;
 }
 
+namespace
+{
+int rank_local_depth = 0; // RankLocalScope nesting (one thread drives the FEM of a process)
+} // namespace
+
+RankLocalScope::RankLocalScope()
+{
+  ++rank_local_depth;
+}
+
+RankLocalScope::~RankLocalScope()
+{
+  --rank_local_depth;
+}
+
+bool rank_local()
+{
+  return rank_local_depth > 0;
+}
+
+int model_rank()
+{
+  return rank_local() ? 0 : mpi_rank();
+}
+
+int model_size()
+{
+  return rank_local() ? 1 : mpi_size();
+}
+
+void model_barrier()
+{
+  if (!rank_local())
+  {
+    ensure_mpi();
+    MPI_Barrier(MPI_COMM_WORLD);
+  }
+}
+
 ElasticModel::Impl::Impl(int p, MPI_Comm c)
     : comm(c), tria(c), degree(p), fe_scalar(p), fe(FE_SimplexP<3>(p), 3),
       mapping(FE_SimplexP<3>(1))
@@ -116,7 +155,8 @@ ElasticModel::ElasticModel(const std::string& msh_path,
   if (n_refinements < 0 || n_refinements > 3)
     throw InputError("fem: refinements " + std::to_string(n_refinements) + " (valid: 0..3)");
   const auto t0 = std::chrono::steady_clock::now();
-  impl_ = std::make_unique<Impl>(degree, rank_local ? MPI_COMM_SELF : MPI_COMM_WORLD);
+  impl_ = std::make_unique<Impl>(degree,
+                                 rank_local || fem::rank_local() ? MPI_COMM_SELF : MPI_COMM_WORLD);
   std::ifstream in(msh_path);
   if (!in)
     throw InputError("fem: cannot open mesh file '" + msh_path + "'");

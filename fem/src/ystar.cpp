@@ -158,12 +158,12 @@ YstarResult compute_ystar(const Specimen&     s,
     auto t0          = std::chrono::steady_clock::now();
     // rank 0 writes the mesh, the others read its sidecar once it is there
     meshes::MeshInfo info;
-    if (local || mpi_rank() == 0)
+    if (local || model_rank() == 0)
       info = meshes::generate_ccnbd_mesh(req);
     if (!local)
     {
-      MPI_Barrier(MPI_COMM_WORLD);
-      if (mpi_rank() != 0)
+      model_barrier();
+      if (model_rank() != 0)
         info = meshes::read_mesh_info(meshes::sidecar_path(req.msh_path));
     }
     pt.t_mesh = seconds_since(t0);
@@ -292,7 +292,7 @@ YstarResult compute_ystar(const Specimen&     s,
   // solve is the 1-rank solve, so the curve equals the serial one exactly); "solve" distributes
   // each solve over all ranks. "auto" = alphas when there are at least as many crack lengths as
   // ranks.
-  const int         n_ranks = mpi_size(), rank = mpi_rank();
+  const int         n_ranks = model_size(), rank = model_rank();
   const std::string mode    = fp.text("ystar.mpi_mode");
   const bool        serial  = mode == "serial"; // an ensemble member: this rank alone
   const bool        split   = !serial && n_ranks > 1 &&

@@ -124,7 +124,7 @@ nlohmann::json to_json(const YstarResult& r)
   tot["wall_s"]             = r.wall_s;
   j["timing"]               = tot;
   j["wall_s"]    = r.wall_s;
-  j["mpi_ranks"] = mpi_size();
+  j["mpi_ranks"] = model_size();
   j["mpi_mode"]  = r.alpha_parallel ? "alphas" : "solve";
   j["nu"]        = r.E_prime > 0 ? r.nu : 0.0;
   if (!r.vtu_path.empty())

@@ -69,6 +69,115 @@ nlohmann::json read_member_cost(const std::string& folder, const EnsembleMember&
   return nlohmann::json::parse(ss.str(), nullptr, false);
 }
 
+std::vector<MemberOutcome> share_out(std::size_t                                        n,
+                                     const std::function<nlohmann::json(std::size_t)>& compute,
+                                     const std::string&                                 label)
+{
+  fem::ensure_mpi();
+  const int         rank = fem::mpi_rank(), size = fem::mpi_size();
+  const std::size_t mine_n =
+      n > std::size_t(rank) ? (n - std::size_t(rank) + size - 1) / std::size_t(size) : 0;
+  log::Progress progress(label + (size > 1 ? " (rank " + std::to_string(rank) + " of " +
+                                                 std::to_string(size) + ")"
+                                           : ""),
+                         long(mine_n));
+  nlohmann::json mine = nlohmann::json::array(); // [i, outcome] of this rank's members
+  long           k    = 0;
+  for (std::size_t i = std::size_t(rank); i < n; i += std::size_t(size))
+  {
+    nlohmann::json o = {{"i", i}};
+    if (size > 1)
+      log::info(label + ": member " + std::to_string(i) + " of " + std::to_string(n) +
+                " on rank " + std::to_string(rank) + " of " + std::to_string(size));
+    try
+    {
+      fem::RankLocalScope local;
+      o["result"] = compute(i);
+    }
+    catch (const InputError& e)
+    {
+      o["error"] = e.what(), o["input_error"] = true;
+    }
+    catch (const std::exception& e)
+    {
+      o["error"] = e.what(), o["input_error"] = false;
+    }
+    if (o.contains("error"))
+      log::warning(label + ": member " + std::to_string(i) + " failed: " +
+                   o["error"].get<std::string>());
+    mine.push_back(std::move(o));
+    progress.update(++k);
+  }
+  progress.finish();
+  std::vector<MemberOutcome> all(n);
+  for (const auto& part : size > 1 ? fem::mpi_allgather(mine.dump())
+                                   : std::vector<std::string>{mine.dump()})
+    for (const auto& o : nlohmann::json::parse(part))
+    {
+      auto& m = all.at(o.at("i").get<std::size_t>());
+      if (o.contains("error"))
+        m.error = o["error"].get<std::string>(), m.input_error = o["input_error"].get<bool>();
+      else
+        m.result = o.at("result");
+    }
+  return all;
+}
+
+std::vector<nlohmann::json> map_over_ranks(std::size_t                                        n,
+                                           const std::function<nlohmann::json(std::size_t)>& compute,
+                                           const std::string&                                 label)
+{
+  std::vector<nlohmann::json> results;
+  const auto                  outcomes = share_out(n, compute, label);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const auto& o = outcomes[i];
+    if (!o.failed())
+    {
+      results.push_back(o.result);
+      continue;
+    }
+    const std::string what = label + ": member " + std::to_string(i) + ": " + o.error;
+    if (o.input_error)
+      throw InputError(what);
+    throw std::runtime_error(what);
+  }
+  return results;
+}
+
+void root_first(const std::function<void()>& f)
+{
+  fem::ensure_mpi();
+  if (fem::mpi_size() == 1)
+    return f();
+  // rank 0's outcome: "" = done, "I..." = InputError, "E..." = another error
+  std::string outcome;
+  if (fem::mpi_rank() == 0)
+  {
+    try
+    {
+      f();
+    }
+    catch (const InputError& e)
+    {
+      outcome = std::string("I") + e.what();
+    }
+    catch (const std::exception& e)
+    {
+      outcome = std::string("E") + e.what();
+    }
+  }
+  outcome = fem::mpi_allgather(outcome).front();
+  if (!outcome.empty())
+  {
+    if (outcome[0] == 'I')
+      throw InputError(outcome.substr(1));
+    throw std::runtime_error(outcome.substr(1));
+  }
+  if (fem::mpi_rank() != 0)
+    f();
+}
+
 EnsembleReport run_ensemble(const std::vector<EnsembleMember>&                members,
                             const std::function<nlohmann::json(std::size_t)>& compute,
                             const EnsembleOptions&                            opt)
@@ -94,52 +203,41 @@ EnsembleReport run_ensemble(const std::vector<EnsembleMember>&                me
   if (opt.max_new >= 0 && pending.size() > std::size_t(opt.max_new))
     pending.resize(std::size_t(opt.max_new));
   rep.n_pending = pending.size();
-  // round-robin over the pending list: rank r takes pending[r], pending[r + size], ...
-  const std::size_t mine_n = pending.size() > std::size_t(rank)
-                               ? (pending.size() - std::size_t(rank) + size - 1) / std::size_t(size)
-                               : 0;
-  log::Progress progress(opt.label + (size > 1 ? " (rank 0 of " + std::to_string(size) + ")" : ""),
-                         long(mine_n));
-  std::string failed_here;
-  long        computed_here = 0, k = 0;
-  for (std::size_t p = std::size_t(rank); p < pending.size(); p += std::size_t(size))
-  {
-    const auto& m = members[pending[p]];
-    try
-    {
-      nlohmann::json r = compute(pending[p]);
-      if (r.is_object() && r.contains("cost") && r.contains("result"))
-      { // the cost (times, rank) apart: the result files are the same for any rank count
-        nlohmann::json c = r["cost"];
-        c["mpi_rank"]    = rank;
-        c["mpi_ranks"]   = size;
-        write_file_atomic(member_path(opt.folder, m.id, ".cost.json"), c.dump(1) + "\n");
-        r = r["result"];
-      }
-      nlohmann::json j = {{"key", m.key}, {"result", r}};
-      write_file_atomic(member_path(opt.folder, m.id, ".json"), j.dump(1) + "\n");
-      std::filesystem::remove(member_path(opt.folder, m.id, ".error.txt"));
-      ++computed_here;
-    }
-    catch (const std::exception& e)
-    {
-      write_file_atomic(member_path(opt.folder, m.id, ".error.txt"), std::string(e.what()) + "\n");
-      failed_here += m.id + ": " + e.what() + "\n";
-      log::warning(opt.label + ": member " + m.id + " failed: " + e.what());
-    }
-    progress.update(++k);
-  }
-  progress.finish();
-  long total = 0;
-  MPI_Allreduce(&computed_here, &total, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
-  rep.n_computed = std::size_t(total);
-  for (const auto& s : fem::mpi_allgather(failed_here))
-  {
-    std::stringstream ss(s);
-    for (std::string line; std::getline(ss, line);)
-      if (!line.empty())
-        rep.failed.push_back(line);
-  }
+  // the pending members round-robin over the ranks; each writes its own files
+  const auto outcomes = share_out(
+      pending.size(),
+      [&](std::size_t p) -> nlohmann::json
+      {
+        const auto& m = members[pending[p]];
+        try
+        {
+          nlohmann::json r = compute(pending[p]);
+          if (r.is_object() && r.contains("cost") && r.contains("result"))
+          { // the cost (times, rank) apart: the result files are the same for any rank count
+            nlohmann::json c = r["cost"];
+            c["mpi_rank"]    = rank;
+            c["mpi_ranks"]   = size;
+            write_file_atomic(member_path(opt.folder, m.id, ".cost.json"), c.dump(1) + "\n");
+            r = r["result"];
+          }
+          nlohmann::json j = {{"key", m.key}, {"result", r}};
+          write_file_atomic(member_path(opt.folder, m.id, ".json"), j.dump(1) + "\n");
+          std::filesystem::remove(member_path(opt.folder, m.id, ".error.txt"));
+        }
+        catch (const std::exception& e)
+        {
+          write_file_atomic(member_path(opt.folder, m.id, ".error.txt"),
+                            std::string(e.what()) + "\n");
+          throw;
+        }
+        return nullptr;
+      },
+      opt.label);
+  for (std::size_t p = 0; p < pending.size(); ++p)
+    if (outcomes[p].failed())
+      rep.failed.push_back(members[pending[p]].id + ": " + outcomes[p].error);
+    else
+      ++rep.n_computed;
   rep.complete = rep.n_finished_before + rep.n_computed == rep.n_members;
   rep.wall_s   = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return rep;

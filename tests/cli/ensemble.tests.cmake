@@ -34,6 +34,17 @@ if(CCNBD_MPIRUN)
   set_tests_properties(cli.gmethod_study_np1_np2 PROPERTIES TIMEOUT 600)
 endif()
 
+# The report as an ensemble: under mpirun the ranks share out the specimens' stages, np 2 = np 1.
+if(CCNBD_MPIRUN AND CCNBD_PYTHON3)
+  add_test(NAME cli.report_np1_np2
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_ensemble.sh $<TARGET_FILE:ccnbd>
+                   ${CCNBD_MPIRUN} ${work}/report_ensemble ${data}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/ccnbd-tiny.toml
+                   ${CMAKE_CURRENT_SOURCE_DIR}/check_report.py ${CCNBD_PYTHON3})
+  set_tests_properties(cli.report_np1_np2 PROPERTIES TIMEOUT 600
+                       PASS_REGULAR_EXPRESSION "check_report: same, 6 cells")
+endif()
+
 # The shipped table in use: ccnbd kic --ystar-table on the Dazhou specimens (inside the range) and
 # on a specimen outside it (flagged with its nearest valid geometry, no table K_IC), and a lab's
 # own file through the report with no reference file beside it (tests/cli/data/lab/).

@@ -42,6 +42,27 @@ int  mpi_rank();
 std::vector<std::string> mpi_allgather(const std::string& mine);
 int  mpi_size();
 
+/// Rank-local FEM, for the members of an ensemble (a report stage, a table geometry): while a
+/// RankLocalScope is alive, this process's FEM models are built on MPI_COMM_SELF and the FEM
+/// functions neither share work with the other ranks nor wait for them, exactly as on one rank
+/// (as PETSc's PETSC_COMM_WORLD may be set to a sub-communicator). Scopes nest.
+class RankLocalScope
+{
+public:
+  RankLocalScope();
+  ~RankLocalScope();
+  RankLocalScope(const RankLocalScope&)            = delete;
+  RankLocalScope& operator=(const RankLocalScope&) = delete;
+};
+/// True inside a RankLocalScope.
+bool rank_local();
+/// The rank and the number of ranks that share each FEM model: 0 and 1 inside a RankLocalScope,
+/// else those of MPI_COMM_WORLD.
+int  model_rank();
+int  model_size();
+/// Waits for the ranks that share the FEM models (nothing inside a RankLocalScope).
+void model_barrier();
+
 struct Material
 {
   double E  = 1e9;  ///< Young's modulus [Pa]
@@ -102,7 +123,8 @@ public:
   /// Reads `msh_path` (MSH 4.1 ASCII, stream reader), refines it `n_refinements` times.
   ElasticModel(const std::string& msh_path, int degree = 2, int n_refinements = 0);
   /// As above; `rank_local` = true builds the model on this MPI rank alone (MPI_COMM_SELF), so
-  /// that the ranks of a run can solve different problems at the same time.
+  /// that the ranks of a run can solve different problems at the same time (also inside a
+  /// RankLocalScope, whatever `rank_local`).
   ElasticModel(const std::string& msh_path, int degree, int n_refinements, bool rank_local);
   ~ElasticModel();
   ElasticModel(const ElasticModel&)            = delete;

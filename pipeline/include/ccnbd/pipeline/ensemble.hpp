@@ -59,6 +59,34 @@ EnsembleReport run_ensemble(const std::vector<EnsembleMember>&              memb
                             const std::function<nlohmann::json(std::size_t)>& compute,
                             const EnsembleOptions&                            opt);
 
+/// One member's outcome in share_out: its result, or the message of what it threw.
+struct MemberOutcome
+{
+  nlohmann::json result;
+  std::string    error;               ///< empty: finished
+  bool           input_error = false; ///< it threw an InputError (bad input, exit status 2)
+  bool           failed() const { return !error.empty(); }
+};
+
+/// Members 0..n-1 dealt round-robin to the ranks of MPI_COMM_WORLD (rank r computes r, r + N,
+/// r + 2N, ...), each by `compute(i)` inside a fem::RankLocalScope: its FEM on this rank alone,
+/// its DEM on this rank's threads. Collective (every rank calls it with the same n); returns every
+/// member's outcome, in member order, on every rank. The results travel as JSON: keep them small.
+/// One rank: the plain loop.
+std::vector<MemberOutcome> share_out(std::size_t                                        n,
+                                     const std::function<nlohmann::json(std::size_t)>& compute,
+                                     const std::string&                                 label);
+
+/// share_out's results alone; the first failed member is thrown on every rank ("LABEL: member
+/// i: message", an InputError if it threw one).
+std::vector<nlohmann::json> map_over_ranks(std::size_t                                        n,
+                                           const std::function<nlohmann::json(std::size_t)>& compute,
+                                           const std::string&                                 label);
+
+/// Runs `f` on rank 0, then (once it has finished: a cache it fills is there) on the other ranks.
+/// Collective. An exception on rank 0 is thrown on every rank, the other ranks not running `f`.
+void root_first(const std::function<void()>& f);
+
 /// CPU seconds of this process (user + system) since it started.
 double process_cpu_seconds();
 } // namespace ccnbd::pipeline
