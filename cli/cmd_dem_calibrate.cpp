@@ -4,6 +4,8 @@
 #include "commands.hpp"
 
 #include "ccnbd/core/error.hpp"
+#include "ccnbd/fem/elasticity.hpp"
+#include "ccnbd/pipeline/ensemble.hpp"
 #include "ccnbd/core/log.hpp"
 #include "ccnbd/core/reference.hpp"
 #include "ccnbd/core/specimen.hpp"
@@ -113,7 +115,17 @@ void add_calibrate(CLI::App& dem, Common& common)
             throw InputError(a->reference + ": no quantity 'dem_E_ucs'");
           o.targets.youngs_modulus = it->second.value;
         }
+        // Under mpirun the runs of each iteration (its seeds, the modulus scene) are shared out
+        // over the ranks; rank 0 writes the logs and files.
+        if (fem::mpi_size() > 1)
+        {
+          o.map = [](std::size_t n, const std::function<nlohmann::json(std::size_t)>& run)
+          { return pipeline::map_over_ranks(n, run, "calibration runs"); };
+          o.primary = fem::mpi_rank() == 0;
+        }
         const auto r = dem::calibrate(o);
+        if (!o.primary)
+          return;
         const auto& L = r.iterations.back();
         std::printf("converged in %zu iterations: strength factor %.5g, modulus factor %.5g, "
                     "ratio factor %.5g; P_max %.6g N, E %.6g Pa\n",

@@ -258,7 +258,8 @@ void add_report(CLI::App& app, Common& common)
   cmd->add_option("--jobs",
                   opt->jobs,
                   "specimens whose stages run at the same time, each in its own process (same "
-                  "results whatever the number)")
+                  "results whatever the number); under mpirun the ranks share out the specimens "
+                  "instead")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
   cmd->add_option("--worker", opt->worker, "internal (--jobs): run the stages of this specimen "

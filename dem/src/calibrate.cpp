@@ -141,56 +141,80 @@ std::string calibrated_scene_text(const std::string&        scene_path,
   return p.to_string();
 }
 
+// One iteration's runs (the strength scene at each of its seeds, then the modulus scene), through
+// o.map when given (MPI ranks), each returning the response it measures as JSON.
 CalibrationResponse evaluate(const CalibrationOptions& o,
                              const CalibrationFactors& f,
                              const std::string&        dir)
 {
-  CalibrationResponse r;
-  const auto          t0 = std::chrono::steady_clock::now();
-  RunOptions          ro;
-  ro.threads      = o.threads;
-  ro.command_line = o.command_line;
+  struct Run
+  {
+    std::string dir, scene_text;
+    bool        modulus = false;
+  };
+  std::vector<Run> runs;
   if (o.targets.peak_force > 0)
   {
     ParameterSet sp = scene_parameters();
     sp.parse_file(o.strength_scene);
     const long seed0 = sp.integer("scene.seed");
-    for (int k = 0; k < o.seeds; ++k)
-    {
-      // The scene's own seed in dir/strength (as with one seed), the others beside it.
-      const std::string run = dir + "/strength" + (k ? "-s" + std::to_string(seed0 + k) : "");
-      write_file_atomic(run + "/scene.toml",
-                        calibrated_scene_text(o.strength_scene, f, o.stop_force_fraction) +
-                            (k ? "\n[scene]\nseed = " + std::to_string(seed0 + k) + "\n" : ""));
-      ro.out_dir = run;
-      r.peak_forces.push_back(
-          run_scene(run + "/scene.toml", ro).summary.at("peak_force_N").get<double>());
-      r.peak_force += r.peak_forces.back() / o.seeds;
-    }
+    for (int k = 0; k < o.seeds; ++k) // the scene's own seed in dir/strength, the others beside it
+      runs.push_back({dir + "/strength" + (k ? "-s" + std::to_string(seed0 + k) : ""),
+                      calibrated_scene_text(o.strength_scene, f, o.stop_force_fraction) +
+                          (k ? "\n[scene]\nseed = " + std::to_string(seed0 + k) + "\n" : ""),
+                      false});
   }
   if (o.targets.youngs_modulus > 0 || o.targets.poisson_ratio > 0)
+    runs.push_back({dir + "/modulus",
+                    calibrated_scene_text(o.modulus_scene, f, o.stop_force_fraction),
+                    true});
+  const auto run_one = [&](std::size_t i) -> nlohmann::json
   {
-    const std::string scene = dir + "/modulus/scene.toml";
-    write_file_atomic(scene, calibrated_scene_text(o.modulus_scene, f, o.stop_force_fraction));
-    ro.out_dir   = dir + "/modulus";
-    const auto s = run_scene(scene, ro);
+    const Run&        run   = runs[i];
+    const std::string scene = run.dir + "/scene.toml";
+    write_file_atomic(scene, run.scene_text);
+    RunOptions ro;
+    ro.threads      = o.threads;
+    ro.command_line = o.command_line;
+    ro.out_dir      = run.dir;
+    const auto s    = run_scene(scene, ro);
+    if (!run.modulus)
+      return {{"peak_force_N", s.summary.at("peak_force_N").get<double>()}};
+    nlohmann::json j = {{"poisson_ratio", s.summary.value("poisson_ratio", -1.0)}};
     if (s.summary.contains("youngs_modulus_Pa"))
-    {
-      r.youngs_modulus = s.summary["youngs_modulus_Pa"].get<double>();
-      r.modulus_source = "summary.json youngs_modulus_Pa";
-    }
+      j["youngs_modulus_Pa"] = s.summary["youngs_modulus_Pa"].get<double>(),
+      j["source"]            = "summary.json youngs_modulus_Pa";
     else
     {
       const Scene sc = read_scene(scene);
       if (sc.shape != "ucs")
         throw InputError(o.modulus_scene + ": key 'scene.shape': value '" + sc.shape +
                          "' (the modulus scene must be 'ucs')");
-      r.youngs_modulus = youngs_modulus_from_curve(s.samples, M_PI * sc.R * sc.R, sc.L);
-      r.modulus_source = "fit of force_displacement, 20-60 % of the peak";
+      j["youngs_modulus_Pa"] = youngs_modulus_from_curve(s.samples, M_PI * sc.R * sc.R, sc.L);
+      j["source"]            = "fit of force_displacement, 20-60 % of the peak";
     }
-    if (s.summary.contains("poisson_ratio"))
-      r.poisson_ratio = s.summary["poisson_ratio"].get<double>();
-  }
+    return j;
+  };
+  const auto                  t0 = std::chrono::steady_clock::now();
+  std::vector<nlohmann::json> out;
+  if (o.map)
+    out = o.map(runs.size(), run_one);
+  else
+    for (std::size_t i = 0; i < runs.size(); ++i)
+      out.push_back(run_one(i));
+  CalibrationResponse r;
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    if (!runs[i].modulus)
+    {
+      r.peak_forces.push_back(out.at(i).at("peak_force_N").get<double>());
+      r.peak_force += r.peak_forces.back() / o.seeds;
+    }
+    else
+    {
+      r.youngs_modulus = out.at(i).at("youngs_modulus_Pa").get<double>();
+      r.modulus_source = out.at(i).at("source").get<std::string>();
+      r.poisson_ratio  = out.at(i).at("poisson_ratio").get<double>();
+    }
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
@@ -231,6 +255,8 @@ CalibrationResult calibrate(const CalibrationOptions& o)
   j["max_iterations"] = o.max_iterations;
   auto write_logs     = [&]
   {
+    if (!o.primary)
+      return;
     j["iterations"] = nlohmann::json::array();
     for (const auto& it : res.iterations)
       j["iterations"].push_back(to_json(it));
@@ -260,7 +286,8 @@ CalibrationResult calibrate(const CalibrationOptions& o)
                   k, f.strength, f.modulus, f.ratio, r.peak_force, 100 * it.error_peak_force,
                   r.youngs_modulus, 100 * it.error_modulus, r.poisson_ratio,
                   100 * it.error_poisson);
-    log::info(line);
+    if (o.primary)
+      log::info(line);
     if (std::max({std::fabs(it.error_peak_force), std::fabs(it.error_modulus),
                   std::fabs(it.error_poisson)}) <= o.tolerance)
     {
@@ -299,6 +326,8 @@ CalibrationResult calibrate(const CalibrationOptions& o)
         num(100 * L.error_peak_force) + " %, E " + num(100 * L.error_modulus) + " %, nu " +
         num(100 * L.error_poisson) + " %; see " + o.out_dir + "/calibration.csv");
   }
+  if (!o.primary)
+    return res;
   if (t.peak_force > 0)
     write_file_atomic(o.out_dir + "/calibrated_scene_strength.toml",
                       calibrated_scene_text(o.strength_scene, res.factors, 0));

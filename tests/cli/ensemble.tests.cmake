@@ -34,6 +34,15 @@ if(CCNBD_MPIRUN)
   set_tests_properties(cli.gmethod_study_np1_np2 PROPERTIES TIMEOUT 600)
 endif()
 
+# The calibration as an ensemble: each iteration's runs shared out over the ranks, np 2 = np 1.
+if(CCNBD_MPIRUN AND CCNBD_PYTHON3)
+  add_test(NAME cli.dem_calibrate_np1_np2
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_ensemble.sh $<TARGET_FILE:ccnbd>
+                   ${CCNBD_MPIRUN} ${work}/calibrate_ensemble ${data} ${CCNBD_PYTHON3})
+  set_tests_properties(cli.dem_calibrate_np1_np2 PROPERTIES TIMEOUT 600
+                       PASS_REGULAR_EXPRESSION "np 1 = np 2: 1 iterations, the same material")
+endif()
+
 # The report as an ensemble: under mpirun the ranks share out the specimens' stages, np 2 = np 1.
 if(CCNBD_MPIRUN AND CCNBD_PYTHON3)
   add_test(NAME cli.report_np1_np2

@@ -17,6 +17,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
+
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -72,6 +74,15 @@ struct CalibrationOptions
   int                seeds = 1;
   std::string        command_line;
   std::string        material_out; ///< when converged, the material file (calibrated_material.hpp)
+  /// Runs the independent runs of one iteration (the strength scene at each seed, then the
+  /// modulus scene): map(n, run) returns run(0), ..., run(n - 1) in order. Empty: one after the
+  /// other. `ccnbd dem calibrate` under mpirun shares them out over the ranks
+  /// (pipeline::map_over_ranks); each run is the same computation either way, so the calibration
+  /// is the same for any rank count.
+  std::function<std::vector<nlohmann::json>(std::size_t,
+                                            const std::function<nlohmann::json(std::size_t)>&)>
+       map;
+  bool primary = true; ///< writes the logs and files (false: the other MPI ranks)
 };
 
 struct CalibrationIteration
