@@ -3,6 +3,7 @@
 // recomputed, a broken member file is a clear error, a failing member is retried. Identity over
 // rank counts is tested with mpirun in tests/cli (ystar-table np 1 vs np 2).
 #include "ccnbd/core/error.hpp"
+#include "ccnbd/fem/elasticity.hpp"
 #include "ccnbd/pipeline/ensemble.hpp"
 
 #include <gtest/gtest.h>
@@ -121,4 +122,66 @@ TEST(Ensemble, AFailingMemberLeavesItsMessageAndIsRetried)
   EXPECT_TRUE(r.complete);
   EXPECT_EQ(r.n_computed, 1u);
   EXPECT_FALSE(fs::exists(fs::path(o.folder) / "m1.error.txt"));
+}
+
+// share_out / map_over_ranks / root_first on one rank (the np 1 vs np 2 equality is shown by
+// cli.report_np1_np2 and cli.dem_calibrate_np1_np2 under mpirun).
+TEST(Ensemble, ShareOutKeepsMemberOrderAndEachFailure)
+{
+  std::vector<std::size_t> order;
+  const auto               out = pipeline::share_out(
+      4,
+      [&](std::size_t i) -> nlohmann::json
+      {
+        order.push_back(i);
+        EXPECT_TRUE(fem::rank_local()) << "each member runs its FEM on its rank alone";
+        if (i == 1)
+          throw InputError("bad member");
+        if (i == 2)
+          throw std::runtime_error("broken member");
+        return {{"twice", 2 * i}};
+      },
+      "test");
+  EXPECT_FALSE(fem::rank_local());
+  EXPECT_EQ(order, (std::vector<std::size_t>{0, 1, 2, 3}));
+  ASSERT_EQ(out.size(), 4u);
+  EXPECT_EQ(out[0].result.at("twice"), 0);
+  EXPECT_EQ(out[3].result.at("twice"), 6);
+  EXPECT_TRUE(out[1].failed() && out[1].input_error);
+  EXPECT_EQ(out[1].error, "bad member");
+  EXPECT_TRUE(out[2].failed() && !out[2].input_error);
+}
+
+TEST(Ensemble, MapOverRanksThrowsTheFirstFailureWithItsType)
+{
+  const auto r = pipeline::map_over_ranks(3, [](std::size_t i) -> nlohmann::json { return i; }, "m");
+  EXPECT_EQ(r, (std::vector<nlohmann::json>{0, 1, 2}));
+  try
+  {
+    pipeline::map_over_ranks(
+        3,
+        [](std::size_t i) -> nlohmann::json
+        {
+          if (i >= 1)
+            throw InputError("value " + std::to_string(i));
+          return i;
+        },
+        "runs");
+    FAIL() << "no exception";
+  }
+  catch (const InputError& e)
+  {
+    EXPECT_STREQ(e.what(), "runs: member 1: value 1");
+  }
+  EXPECT_THROW(pipeline::map_over_ranks(
+                   1, [](std::size_t) -> nlohmann::json { throw std::runtime_error("x"); }, "m"),
+               std::runtime_error);
+}
+
+TEST(Ensemble, RootFirstRunsOnceOnOneRankAndPassesItsError)
+{
+  int n = 0;
+  pipeline::root_first([&] { ++n; });
+  EXPECT_EQ(n, 1);
+  EXPECT_THROW(pipeline::root_first([] { throw InputError("no"); }), InputError);
 }
