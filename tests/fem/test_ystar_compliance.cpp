@@ -1,8 +1,10 @@
 // The compliance definition of Y* on one mesh family (ystar.compliance = morph, issue 27 item 5):
 // G = (P^2/2) dC/dA = -dPi/dA from the mesh of each crack length morphed by +-delta along the
 // crack must agree with the energy-averaged definition G_avg = int J ds / L, since both are the
-// same derivative. Measured on C-8 (docs/fem-ystar.md, "Compliance on one mesh"): at the default
-// level 0.15, 0.59 and 0.35 % apart at alpha 0.45, 0.525, 0.60; at h_front = 0.35 mm 0.02 %.
+// same derivative. Measured on C-8 (docs/fem-ystar.md, "Compliance on one mesh"): the default
+// sweep's Y*_min 1.10729 (compliance) against 1.10569 (energy), +0.14 %; pointwise +0.01 ... +0.50 %
+// at the unflagged crack lengths of the sweep, up to +0.59 % at alpha 0.525 (not a sweep point);
+// at h_front = 0.35 mm 0.02 %.
 // The old definition (a polynomial of U across the meshes of the sweep) was 12 % off on C-8.
 #include "ccnbd/fem/ystar.hpp"
 
@@ -33,18 +35,29 @@ fem::YstarResult run(const std::string& name, int n, double lo, double hi, doubl
 
 TEST(YstarCompliance, OneMeshFamilyAgreesWithTheEnergyDefinitionAtTheDefaultLevel)
 {
-  const auto r = run("default", 3, 0.45, 0.60, 0);
-  ASSERT_EQ(r.curve.size(), 3u);
+  // the default level: mesh, n_alpha and alpha range of `ccnbd ystar` (about 45 s)
+  const auto r = fem::compute_ystar(test::dazhou_specimen("C-8"), fem::ystar_parameters(),
+                                    fem::ystar_mesh_parameters(),
+                                    test::workdir("ystar_compliance", "default"));
+  ASSERT_GE(r.curve.size(), 10u);
+  int unflagged = 0;
   for (const auto& p : r.curve)
   {
     std::cout << "alpha " << p.alpha << ": Y*_energy " << p.Y_energy << ", Y*_compliance "
-              << p.Y_compliance << " (" << 100 * (p.Y_compliance / p.Y_energy - 1) << " %)\n";
+              << p.Y_compliance << " (" << 100 * (p.Y_compliance / p.Y_energy - 1) << " %)"
+              << (p.flags.empty() ? "" : " flagged") << "\n";
     ASSERT_GT(p.G_compliance, 0);
-    // 0.7 %: the largest of the three measured differences (0.59 %) with a margin; the
-    // issue's goal of 0.5 % holds at two of the three crack lengths and at the finer level
+    if (!p.flags.empty()) // front_too_short, near_alpha1: the rings reach past the front
+      continue;
+    ++unflagged;
+    // 0.7 %: the largest measured pointwise difference on this mesh family (0.59 % at alpha
+    // 0.525) with a margin; at the sweep's own points the largest is 0.50 %
     EXPECT_NEAR(p.Y_compliance / p.Y_energy, 1.0, 0.007) << "alpha " << p.alpha;
   }
-  EXPECT_NEAR(r.minima[3].ymin / r.minima[0].ymin, 1.0, 0.007);
+  EXPECT_GE(unflagged, 8);
+  // the quantity the table and K_IC use: Y*_min by the two definitions, within 0.5 % (0.14 %)
+  std::cout << "Y*_min: energy " << r.minima[0].ymin << ", compliance " << r.minima[3].ymin << "\n";
+  EXPECT_NEAR(r.minima[3].ymin / r.minima[0].ymin, 1.0, 0.005);
 }
 
 TEST(YstarCompliance, ConvergesToTheEnergyDefinitionOnAFinerMesh)
