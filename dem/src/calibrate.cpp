@@ -3,6 +3,7 @@
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/log.hpp"
 #include "ccnbd/core/output.hpp"
+#include "ccnbd/core/version.hpp"
 #include "ccnbd/dem/calibrated_material.hpp"
 #include "ccnbd/dem/scene.hpp"
 
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 namespace ccnbd::dem
@@ -172,18 +174,36 @@ CalibrationResponse evaluate(const CalibrationOptions& o,
   {
     const Run&        run   = runs[i];
     const std::string scene = run.dir + "/scene.toml";
+    // A finished run keeps its response beside it, keyed by its scene and the toolkit version:
+    // a killed or repeated calibration reuses it instead of running it again.
+    const std::string done = run.dir + "/calibration_response.json";
+    const std::string key  = run.scene_text + "\n# " + version_string();
+    if (std::filesystem::exists(done))
+    {
+      std::ifstream     in(done);
+      std::stringstream ss;
+      ss << in.rdbuf();
+      const auto j = nlohmann::json::parse(ss.str(), nullptr, false);
+      if (j.is_object() && j.value("key", "") == key && j.contains("response"))
+      {
+        log::info("calibration: " + run.dir + " reused (same scene, same version)");
+        return j["response"];
+      }
+    }
     write_file_atomic(scene, run.scene_text);
     RunOptions ro;
     ro.threads      = o.threads;
     ro.command_line = o.command_line;
     ro.out_dir      = run.dir;
     const auto s    = run_scene(scene, ro);
+    nlohmann::json j;
     if (!run.modulus)
-      return {{"peak_force_N", s.summary.at("peak_force_N").get<double>()}};
-    nlohmann::json j = {{"poisson_ratio", s.summary.value("poisson_ratio", -1.0)}};
-    if (s.summary.contains("youngs_modulus_Pa"))
-      j["youngs_modulus_Pa"] = s.summary["youngs_modulus_Pa"].get<double>(),
+      j["peak_force_N"] = s.summary.at("peak_force_N").get<double>();
+    else if (s.summary.contains("youngs_modulus_Pa"))
+    {
+      j["youngs_modulus_Pa"] = s.summary["youngs_modulus_Pa"].get<double>();
       j["source"]            = "summary.json youngs_modulus_Pa";
+    }
     else
     {
       const Scene sc = read_scene(scene);
@@ -193,6 +213,9 @@ CalibrationResponse evaluate(const CalibrationOptions& o,
       j["youngs_modulus_Pa"] = youngs_modulus_from_curve(s.samples, M_PI * sc.R * sc.R, sc.L);
       j["source"]            = "fit of force_displacement, 20-60 % of the peak";
     }
+    if (run.modulus)
+      j["poisson_ratio"] = s.summary.value("poisson_ratio", -1.0);
+    write_file_atomic(done, nlohmann::json{{"key", key}, {"response", j}}.dump(1) + "\n");
     return j;
   };
   const auto                  t0 = std::chrono::steady_clock::now();

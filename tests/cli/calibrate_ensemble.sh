@@ -2,7 +2,7 @@
 # ccnbd dem calibrate under mpirun (issue 27): the runs of each iteration (two strength seeds and
 # the modulus scene) shared out over 2 ranks give the same calibration as one process: the same
 # iterations (calibration.csv without its wall_s column) and the same material file up to the
-# command line it names. Usage: calibrate_ensemble.sh CCNBD MPIRUN WORKDIR DATA [PYTHON3]
+# command line it names; a second call reuses the finished runs. Usage: calibrate_ensemble.sh CCNBD MPIRUN WORKDIR DATA [PYTHON3]
 set -euo pipefail
 ccnbd=$1 mpirun=$2 work=$3 data=$4 python=${5:-python3}
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
@@ -36,4 +36,9 @@ for f in files:
         sys.exit(f"{f}: np 1 and np 2 differ")
 print(f"{len(files)} run summaries equal")
 PY
+# a repeated (or killed) calibration reuses its finished runs
+before=$(stat -c %Y np1/iter_1/*/summary.json | md5sum)
+"$ccnbd" "${args[@]}" --out np1 --material-out np1/material.toml 2> again.log
+[ "$(stat -c %Y np1/iter_1/*/summary.json | md5sum)" = "$before" ] || { echo "recomputed"; exit 1; }
+[ "$(grep -c 'reused (same scene' again.log)" = 3 ] || { echo "not reused"; cat again.log; exit 1; }
 echo "np 1 = np 2: $(($(wc -l < np1/calibration.csv) - 1)) iterations, the same material"
