@@ -37,7 +37,8 @@ void add_calibrate(CLI::App& dem, Common& common)
       "scene gives the target E, optionally the stiffness ratios for nu; a secant method on the "
       "logarithms, a bounded number of iterations. Writes calibration.csv and calibration.json "
       "(every iteration) and, when converged, calibrated_scene_*.toml; exit 1 when it does not "
-      "converge.");
+      "converge. Under mpirun the runs of an iteration (its seeds, the modulus scene) are shared "
+      "out over the ranks, with the same result; finished runs are reused by a repeated call.");
   cmd->add_option("--strength-scene", a->o.strength_scene, "scene whose peak force is calibrated")
       ->check(CLI::ExistingFile);
   cmd->add_option("--modulus-scene", a->o.modulus_scene, "UCS scene whose E (and nu) is calibrated")
