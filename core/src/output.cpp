@@ -12,14 +12,10 @@
 
 namespace ccnbd
 {
+// The content goes straight to `path.tmp.<pid>` (a checkpoint of the paper-resolution scene is
+// 280 MB: buffered in memory first, it tripled the run's peak resident set), then a rename; on
+// any failure, a throwing writer included, the temporary is removed and the target untouched.
 void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& writer)
-{
-  std::ostringstream buffer;
-  writer(buffer); // may throw: nothing is on disk yet
-  write_file_atomic(path, buffer.str());
-}
-
-void write_file_atomic(const std::string& path, const std::string& content)
 {
   namespace fs = std::filesystem;
   const fs::path target(path);
@@ -27,17 +23,20 @@ void write_file_atomic(const std::string& path, const std::string& content)
   if (target.has_parent_path())
     fs::create_directories(target.parent_path(), ec);
   const std::string tmp = path + ".tmp." + std::to_string(getpid());
+  try
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out)
       throw std::runtime_error("cannot write '" + path + "' (cannot create " + tmp + ")");
-    out << content;
+    writer(out);
     out.flush();
     if (!out)
-    {
-      std::remove(tmp.c_str());
       throw std::runtime_error("cannot write '" + path + "' (write to " + tmp + " failed)");
-    }
+  }
+  catch (...)
+  {
+    std::remove(tmp.c_str());
+    throw;
   }
   fs::rename(tmp, target, ec);
   if (ec)
@@ -45,6 +44,11 @@ void write_file_atomic(const std::string& path, const std::string& content)
     std::remove(tmp.c_str());
     throw std::runtime_error("cannot write '" + path + "': " + ec.message());
   }
+}
+
+void write_file_atomic(const std::string& path, const std::string& content)
+{
+  write_file_atomic(path, [&](std::ostream& out) { out << content; });
 }
 
 Provenance provenance(const std::string& command_line)
