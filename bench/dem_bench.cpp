@@ -8,12 +8,16 @@
 // wall rate measures the load of the others). The packing is built once, outside the timing.
 //
 //   build-x/bench/dem_bench [--scene FILE] [--from CHECKPOINT] [--steps N] [--threads-max T]
-//                           [benchmark flags]
+//                           [--write-esys-geo FILE] [benchmark flags]
 //
 // --from: each iteration starts from the state of a checkpoint that `ccnbd dem run` wrote for
 // the same scene (OUT/checkpoints/step_*.bin; the scene is still packed, for the arrays; a
 // checkpoint of other scene parameters is refused): the loop where bonds break and cracks open,
 // not only the elastic start.
+//
+// --write-esys-geo: also writes the packing (positions, radii, ids, the bond list) as an
+// ESyS-Particle LSMGeometry 1.2 file (bench/esys/GEOMETRY_FORMAT.md), for the side-by-side run of
+// bench/esys-side-by-side.sh on the same particles and bonds.
 //
 // Results do not depend on the thread count (tested in tests/dem); only the speed does.
 #include "ccnbd/dem/run.hpp"
@@ -22,7 +26,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <ctime>
 #include <iostream>
 #include <memory>
@@ -58,6 +65,55 @@ const ccnbd::dem::Specimen3D& specimen()
               << s->bonds.size() << " bonds, " << n_steps << " steps per iteration\n";
   }
   return *s;
+}
+
+// The packing as an ESyS-Particle geometry file: every particle (x y z radius id tag 0), every
+// intact bond (id_i id_j tag 1), the bounding box padded by two largest radii. Returns the
+// largest |gap| / (r_i + r_j) of a bonded pair (ESyS's bond is unstressed only at contact).
+double write_esys_geo(const ccnbd::dem::Specimen3D& sp, const std::string& path)
+{
+  const auto& p = sp.particles;
+  const auto& b = sp.bonds;
+  double      lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300}, rmax = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+  {
+    const double x[3] = {p.pos[i].x, p.pos[i].y, p.pos[i].z};
+    for (int d = 0; d < 3; ++d)
+      lo[d] = std::min(lo[d], x[d]), hi[d] = std::max(hi[d], x[d]);
+    rmax = std::max(rmax, p.radius[i]);
+  }
+  std::ofstream out(path);
+  if (!out)
+    throw std::runtime_error("--write-esys-geo: cannot write " + path);
+  out.precision(17);
+  out << "LSMGeometry 1.2\nBoundingBox";
+  for (int d = 0; d < 3; ++d)
+    out << ' ' << lo[d] - 2 * rmax;
+  for (int d = 0; d < 3; ++d)
+    out << ' ' << hi[d] + 2 * rmax;
+  out << "\nPeriodicBoundaries 0 0 0\nDimension 3D\nBeginParticles\nSimple\n" << p.size() << "\n";
+  for (std::size_t i = 0; i < p.size(); ++i)
+    out << p.pos[i].x << ' ' << p.pos[i].y << ' ' << p.pos[i].z << ' ' << p.radius[i] << ' '
+        << p.id[i] << " 0\n";
+  std::size_t n_intact = 0;
+  for (std::size_t k = 0; k < b.size(); ++k)
+    n_intact += b.intact[k] ? 1 : 0;
+  out << "EndParticles\nBeginConnect\n" << n_intact << "\n";
+  double worst = 0;
+  for (std::size_t k = 0; k < b.size(); ++k)
+  {
+    if (!b.intact[k])
+      continue;
+    const auto   i = static_cast<std::size_t>(b.i[k]), j = static_cast<std::size_t>(b.j[k]);
+    const double d = std::hypot(p.pos[i].x - p.pos[j].x, p.pos[i].y - p.pos[j].y,
+                                p.pos[i].z - p.pos[j].z);
+    worst = std::max(worst, std::fabs(d - p.radius[i] - p.radius[j]) / (p.radius[i] + p.radius[j]));
+    out << p.id[i] << ' ' << p.id[j] << " 1\n";
+  }
+  out << "EndConnect\n";
+  if (!out)
+    throw std::runtime_error("--write-esys-geo: writing " + path + " failed");
+  return worst;
 }
 
 // The state of the --from checkpoint (dem::load_run_checkpoint: the scene's hash is checked).
@@ -98,7 +154,8 @@ void BM_DemTimeLoop(benchmark::State& state)
 int main(int argc, char** argv)
 {
   benchmark::Initialize(&argc, argv);
-  int threads_max = 2;
+  int         threads_max = 2;
+  std::string esys_geo;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -110,11 +167,13 @@ int main(int argc, char** argv)
       n_steps = std::atol(argv[++i]);
     else if (a == "--threads-max" && i + 1 < argc)
       threads_max = std::atoi(argv[++i]);
+    else if (a == "--write-esys-geo" && i + 1 < argc)
+      esys_geo = argv[++i];
     else
     {
       std::cerr << "dem_bench: unknown argument '" << a
                 << "' (valid: --scene FILE, --from CHECKPOINT, --steps N >= 1, "
-                   "--threads-max T >= 1, and the --benchmark_* flags)\n";
+                   "--threads-max T >= 1, --write-esys-geo FILE, and the --benchmark_* flags)\n";
       return 2;
     }
   }
@@ -127,6 +186,17 @@ int main(int argc, char** argv)
   try
   {
     specimen();
+    if (!esys_geo.empty())
+    {
+      const auto& sp  = specimen();
+      const double gap = write_esys_geo(sp, esys_geo);
+      long         n_intact = 0;
+      for (std::size_t k = 0; k < sp.bonds.size(); ++k)
+        n_intact += sp.bonds.intact[k] ? 1 : 0;
+      std::cerr << "dem_bench: wrote " << esys_geo << " (" << sp.particles.size()
+                << " particles, " << n_intact << " bonds; largest bonded gap "
+                << 100 * gap << " % of r_i + r_j)\n";
+    }
     if (!from_path.empty()) // a bad checkpoint stops here, before any timing
     {
       const auto&            sp = specimen();

@@ -48,7 +48,18 @@ SUM field save at its last step).  Output, one machine-readable line:
 
 with B = the number of bonds ESyS holds at the end of the warm-up (the "count"
 field of the bond groups), X = P*N/T, Y = B*N/T.  Lines starting with "#" are
-informational.
+informational; ESyS itself also prints "----TIME STEP" and "constructing
+FieldMaster" lines, so grep for '^esys:'.
+
+PITFALLS (ESyS 2.3.5 as installed):
+  * LsmMpi.run() ends with the workers' shutdown: call it once, last.  A second
+    run(), or sim.exit() after run(), hangs the job.
+  * A rotational bond is stress-free at centre distance r1+r2, not at its initial
+    distance: bonded pairs in the .geo must touch (the script warns otherwise).
+  * createInteractionGroup(RotBondPrms) returns None (no bond-group object), so the
+    bond count comes from an InteractionScalarFieldSaverPrms "count"/"SUM" saver.
+  * With the default --v0 and --verlet-dist the particles move far less than the
+    Verlet distance, so the timed steps contain no neighbour-list rebuild.
 """
 import argparse
 import math
@@ -301,11 +312,11 @@ def run_esys(a):
         sim.createInteractionGroup(RotBondPrms(
             name=name, normalK=a.bond_normal_k, shearK=a.bond_shear_k, torsionK=kt, bendingK=kb,
             normalBrkForce=a.bond_tensile, shearBrkForce=a.bond_shear, torsionBrkForce=st,
-            bendingBrkForce=sb, tag=tag, scaling=True))
+            bendingBrkForce=sb, tag=tag, scaling=True, meanR_scaling=True))
         bond_groups.append(name)
     sim.createInteractionGroup(RotFrictionPrms(
         name="friction", normalK=a.contact_normal_k, dynamicMu=a.friction, staticMu=mus,
-        shearK=a.contact_shear_k, scaling=True))
+        shearK=a.contact_shear_k, scaling=True, rigid=False, meanR_scaling=True))
     for name in bond_groups:
         sim.createExclusion(name, "friction")
     if a.local_damping > 0.0:
