@@ -232,10 +232,10 @@ YstarResult compute_ystar(const Specimen&     s,
       // compliance on one mesh family: G = -dPi/dA = (P^2/2) dC/dA by the same mesh morphed by
       // +-delta along the crack, every front node advancing, the ends along the saw-cut edge
       // (the second route of ccnbd front ystar, issue 26; Parks 1974, deLorenzi 1982)
-      const auto mr = morph_energy_release(
-          model, mat, load, so,
-          front_morph_spec(info, res, fo, fp.real("ystar.compliance_delta") * h_eff,
-                           [&g](const Vec3& X) { return boundary_tangent(g, X); }));
+      auto spec    = front_morph_spec(info, res, fo, fp.real("ystar.compliance_delta") * h_eff,
+                                      [&g](const Vec3& X) { return boundary_tangent(g, X); });
+      spec.central = fp.text("ystar.compliance_difference") == "central";
+      const auto mr = morph_energy_release(model, mat, load, so, spec);
       pt.G_compliance = mr.G;
       pt.Y_compliance = scale * std::sqrt(out.E_prime * std::max(mr.G, 0.0));
       pt.t_morph += mr.t_total;

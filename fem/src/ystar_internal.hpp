@@ -46,6 +46,9 @@ struct MorphSpec
   Ring              ring;              ///< support of q_r
   double            delta      = 0;    ///< extension [m]
   bool              half_space = true; ///< the crack plane bounds the model (G doubled)
+  /// true: central difference (U(+delta) - U(-delta)) / (2 dA), two solves; false: forward
+  /// difference (U(+delta) - U(0)) / dA from the model's own solve at 0, one solve
+  bool              central    = true;
   std::vector<int>  free_surface_ids{1, 2, 14};
 };
 

@@ -197,8 +197,12 @@ MorphResult morph_energy_release(ElasticModel&        model,
   if (!(int_q > 0))
     throw InputError("morph check: the weights give int q ds = 0 (valid: some c_i > 0)");
   res.converged = true;
+  if (!sp.central)
+    res.U_minus = model.strain_energy(); // the solve at delta = 0 (this mesh, unmorphed)
   for (const double sgn : {+1.0, -1.0})
   {
+    if (sgn < 0 && !sp.central)
+      break;
     place(sgn * sp.delta);
     const auto& st = model.solve(m, load, so);
     res.iterations += st.iterations;
@@ -207,7 +211,8 @@ MorphResult morph_energy_release(ElasticModel&        model,
   }
   place(0.0);
   res.dA      = sp.delta * int_q;
-  res.G       = (sp.half_space ? 2.0 : 1.0) * (res.U_plus - res.U_minus) / (2.0 * res.dA);
+  res.G       = (sp.half_space ? 2.0 : 1.0) * (res.U_plus - res.U_minus) /
+          ((sp.central ? 2.0 : 1.0) * res.dA);
   res.t_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }

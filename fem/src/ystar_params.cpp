@@ -105,7 +105,8 @@ ParameterSet ystar_parameters()
                  {"morph", "polyfit", "off"},
                  "the compliance definition Y*_C (G = (P^2/2) dC/dA at fixed load): morph = on the "
                  "mesh of each crack length, morphed by +-delta along the crack (the whole front, "
-                 "its ends sliding along the saw-cut edge; two extra solves per alpha), equal to "
+                 "its ends sliding along the saw-cut edge; one or two extra solves per alpha, "
+                 "ystar.compliance_difference), equal to "
                  "int J ds / L up to discretisation; polyfit = the earlier polynomial of U(A) "
                  "across the meshes of different crack lengths (mesh noise: -20 % to +28 % off the "
                  "energy value, issue 27); off = none");
@@ -114,6 +115,12 @@ ParameterSet ystar_parameters()
                  Range{0, 0.5, false, true},
                  "1",
                  "the virtual crack extension of the compliance morph, in units of h_front");
+  p.declare_text("ystar.compliance_difference",
+                 "forward",
+                 {"central", "forward"},
+                 "the compliance morph's difference: forward = (U(+delta) - U(0)) / dA, one extra "
+                 "solve per alpha; central = (U(+delta) - U(-delta)) / 2 dA, two (on C-8 the two "
+                 "differ by 0.006-0.06 %, the sweep takes 32 s against 46 s; docs/fem-ystar.md)");
   p.declare_integer("ystar.morph_check",
                     0,
                     Range::closed(0, 1),

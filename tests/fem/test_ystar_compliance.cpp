@@ -2,9 +2,10 @@
 // G = (P^2/2) dC/dA = -dPi/dA from the mesh of each crack length morphed by +-delta along the
 // crack must agree with the energy-averaged definition G_avg = int J ds / L, since both are the
 // same derivative. Measured on C-8 (docs/fem-ystar.md, "Compliance on one mesh"): the default
-// sweep's Y*_min 1.10729 (compliance) against 1.10569 (energy), +0.14 %; pointwise +0.01 ... +0.50 %
-// at the unflagged crack lengths of the sweep, up to +0.59 % at alpha 0.525 (not a sweep point);
-// at h_front = 0.35 mm 0.02 %.
+// sweep's Y*_min 1.10763 (compliance, forward difference) against 1.10569 (energy), +0.17 %;
+// pointwise +0.04 ... +0.52 % at the unflagged crack lengths of the sweep (central difference:
+// +0.14 % and +0.01 ... +0.50 %), up to +0.59 % (central) at alpha 0.525, not a sweep point; at
+// h_front = 0.35 mm 0.02 % (central).
 // The old definition (a polynomial of U across the meshes of the sweep) was 12 % off on C-8.
 #include "ccnbd/fem/ystar.hpp"
 
@@ -51,11 +52,11 @@ TEST(YstarCompliance, OneMeshFamilyAgreesWithTheEnergyDefinitionAtTheDefaultLeve
       continue;
     ++unflagged;
     // 0.7 %: the largest measured pointwise difference on this mesh family (0.59 % at alpha
-    // 0.525) with a margin; at the sweep's own points the largest is 0.50 %
+    // 0.525) with a margin; at the sweep's own points the largest is 0.52 %
     EXPECT_NEAR(p.Y_compliance / p.Y_energy, 1.0, 0.007) << "alpha " << p.alpha;
   }
   EXPECT_GE(unflagged, 8);
-  // the quantity the table and K_IC use: Y*_min by the two definitions, within 0.5 % (0.14 %)
+  // the quantity the table and K_IC use: Y*_min by the two definitions, within 0.5 % (0.17 %)
   std::cout << "Y*_min: energy " << r.minima[0].ymin << ", compliance " << r.minima[3].ymin << "\n";
   EXPECT_NEAR(r.minima[3].ymin / r.minima[0].ymin, 1.0, 0.005);
 }
@@ -68,6 +69,29 @@ TEST(YstarCompliance, ConvergesToTheEnergyDefinitionOnAFinerMesh)
   std::cout << "h_front 0.35 mm: Y*_energy " << p.Y_energy << ", Y*_compliance " << p.Y_compliance
             << " (" << 100 * (p.Y_compliance / p.Y_energy - 1) << " %)\n";
   EXPECT_NEAR(p.Y_compliance / p.Y_energy, 1.0, 0.001);
+}
+
+TEST(YstarCompliance, ForwardDifferenceAgreesWithCentral)
+{
+  // the default forward difference (one morphed solve) against the central one (two): on the
+  // C-8 sweep they differ by +0.006 ... +0.06 % (the O(delta) term), docs/fem-ystar.md
+  const auto once = [](const char* difference)
+  {
+    auto fp = fem::ystar_parameters();
+    fp.set("ystar.n_alpha", "1");
+    fp.set("ystar.alpha_min", "0.525");
+    fp.set("ystar.alpha_max", "0.525");
+    fp.set("ystar.compliance_difference", difference);
+    return fem::compute_ystar(test::dazhou_specimen("C-8"), fp, fem::ystar_mesh_parameters(),
+                              test::workdir("ystar_compliance", difference))
+        .curve.at(0);
+  };
+  const auto f = once("forward"), c = once("central");
+  std::cout << "alpha 0.525: Y*_C forward " << f.Y_compliance << ", central " << c.Y_compliance
+            << " (" << 100 * (f.Y_compliance / c.Y_compliance - 1) << " %)\n";
+  EXPECT_EQ(f.Y_energy, c.Y_energy); // the same mesh and solve
+  EXPECT_NEAR(f.Y_compliance / c.Y_compliance, 1.0, 1e-3);
+  EXPECT_NE(f.Y_compliance, c.Y_compliance); // two different differences
 }
 
 TEST(YstarCompliance, OffAndPolyfitAreOptions)
