@@ -267,12 +267,15 @@ RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
   const std::uint64_t hash    = fnv1a64(p.to_string());
   log::info("dem: packing " + scene.shape + " specimen (seed " +
             std::to_string(p.integer("scene.seed")) + ")");
-  const Specimen3D sp      = build_specimen(scene, opt.threads);
+  Specimen3D       sp      = build_specimen(scene, opt.threads);
   const auto       t_built = std::chrono::steady_clock::now();
   log::info("dem: " + std::to_string(sp.particles.size()) + " particles, " +
             std::to_string(sp.bonds.size()) + " bonds, solid fraction " + g(sp.solid_fraction) +
             ", coordination " + g(sp.coordination) + ", dt " + g(sp.options.dt) + " s");
-  Simulation          sim(sp.particles, sp.bonds, sp.contact, sp.options, sp.platens);
+  // The stores move into the simulation (a second copy was a quarter of the paper scene's
+  // memory, docs/dem-speed.md); sp keeps the platens, options and packing statistics.
+  Simulation          sim(std::move(sp.particles), std::move(sp.bonds), sp.contact, sp.options,
+                          sp.platens);
   std::vector<Sample> samples;
   const fs::path      out(opt.out_dir);
   const fs::path      ckdir = out / "checkpoints";
@@ -471,7 +474,8 @@ RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
             cks.push_back({s, e.path()});
         }
     std::sort(cks.begin(), cks.end());
-    Simulation          replay(sp.particles, sp.bonds, sp.contact, sp.options, sp.platens);
+    // any state of this scene will do: every replay starts by loading a checkpoint
+    Simulation          replay(sim.particles(), sim.bonds(), sp.contact, sp.options, sp.platens);
     std::vector<Sample> dummy;
     bool                loaded = false;
     std::ostringstream  pvd, pvdc;
