@@ -257,6 +257,106 @@ void load_run_checkpoint(const std::string& path,
   read_checkpoint(path, fnv1a64(scene.params.to_string()), sim, samples, option);
 }
 
+// The snapshots (docs/dem-model.md Sect. 9): VTU at 60, 75, 90, 95 and 100 % of the peak and
+// at 95 % after it, by deterministic replay from the checkpoints (the targets are known only
+// after the run) into `replay`: any simulation of this scene, as every replay starts by loading
+// a checkpoint; run_scene passes its own, once the summary has read it, so that no second copy
+// of the state is needed. Returns the snapshot records of summary.json.
+nlohmann::json write_snapshots(Simulation&                replay,
+                               const std::vector<Sample>& samples,
+                               std::size_t                ipk,
+                               std::uint64_t              hash,
+                               const fs::path&            out,
+                               const fs::path&            ckdir,
+                               const fs::path&            rpdir)
+{
+  const Sample& pk = samples[ipk];
+  nlohmann::json snaps = nlohmann::json::array();
+  if (pk.force > 0)
+  {
+    std::vector<std::pair<std::string, long>> targets;
+    const double                              fr[] = {0.60, 0.75, 0.90, 0.95};
+    const char*                               nm[] = {"pre060", "pre075", "pre090", "pre095"};
+    for (int f = 0; f < 4; ++f)
+      for (std::size_t k = 0; k <= ipk; ++k)
+        if (samples[k].force >= fr[f] * pk.force)
+        {
+          targets.push_back({nm[f], samples[k].step});
+          break;
+        }
+    targets.push_back({"peak100", pk.step});
+    for (std::size_t k = ipk; k < samples.size(); ++k)
+      if (samples[k].force <= 0.95 * pk.force)
+      {
+        targets.push_back({"post095", samples[k].step});
+        break;
+      }
+    std::vector<std::pair<long, fs::path>> cks; // regular and replay checkpoints by step
+    for (const auto& dir : {ckdir, rpdir})
+      if (fs::exists(dir))
+        for (const auto& e : fs::directory_iterator(dir))
+        {
+          long       s    = -1;
+          const auto name = e.path().filename().string();
+          if (std::sscanf(name.c_str(), "step_%ld.bin", &s) == 1 && name.size() == 19)
+            cks.push_back({s, e.path()});
+        }
+    std::sort(cks.begin(), cks.end());
+    std::vector<Sample> dummy;
+    bool                loaded = false;
+    std::ostringstream  pvd, pvdc;
+    for (const auto& [label, step] : targets)
+    {
+      long     best = -1;
+      fs::path best_path;
+      for (const auto& [c, path] : cks)
+        if (c <= step)
+        {
+          best      = c;
+          best_path = path;
+        }
+      if (best < 0)
+        continue;
+      if (!loaded || (best > replay.steps()))
+      {
+        read_checkpoint(best_path.string(), hash, replay, dummy);
+        loaded = true;
+      }
+      if (replay.steps() > step)
+        continue;
+      const long from = replay.steps();
+      while (replay.steps() < step)
+        replay.step();
+      const std::string f1 = "snapshots/particles_" + label + ".vtu";
+      const std::string f2 = "snapshots/cracks_" + label + ".vtu";
+      write_file_atomic((out / f1).string(), particles_vtu(replay));
+      write_file_atomic((out / f2).string(), cracks_vtu(replay.events()));
+      pvd << "<DataSet timestep=\"" << step << "\" file=\"" << f1 << "\"/>\n";
+      pvdc << "<DataSet timestep=\"" << step << "\" file=\"" << f2 << "\"/>\n";
+      const double ref = std::find_if(samples.begin(),
+                                      samples.end(),
+                                      [&](const Sample& s) { return s.step == step; })
+                             ->force;
+      if (replay.platen_force() != ref)
+        log::warning("dem: replayed force at step " + std::to_string(step) +
+                     " differs from the run (" + g(replay.platen_force()) + " vs " + g(ref) + ")");
+      snaps.push_back({{"label", label},
+                       {"step", step},
+                       {"force_N", replay.platen_force()},
+                       {"replayed_from_step", from}});
+    }
+    auto pvd_file = [](const std::string& body)
+    {
+      return "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n"
+             "<Collection>\n" +
+             body + "</Collection>\n</VTKFile>\n";
+    };
+    write_file_atomic((out / "particles.pvd").string(), pvd_file(pvd.str()));
+    write_file_atomic((out / "cracks.pvd").string(), pvd_file(pvdc.str()));
+  }
+  return snaps;
+}
+
 RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
 {
   if (opt.out_dir.empty())
@@ -442,94 +542,6 @@ RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
     if (s.books.work > 0.01 * fb.work)
       worst = std::max(worst, std::fabs(s.books.imbalance()) / s.books.work);
 
-  // Snapshots by deterministic replay from the checkpoints (targets known only after the run).
-  nlohmann::json snaps = nlohmann::json::array();
-  if (p.text("run.snapshots") == "yes" && pk.force > 0)
-  {
-    std::vector<std::pair<std::string, long>> targets;
-    const double                              fr[] = {0.60, 0.75, 0.90, 0.95};
-    const char*                               nm[] = {"pre060", "pre075", "pre090", "pre095"};
-    for (int f = 0; f < 4; ++f)
-      for (std::size_t k = 0; k <= ipk; ++k)
-        if (samples[k].force >= fr[f] * pk.force)
-        {
-          targets.push_back({nm[f], samples[k].step});
-          break;
-        }
-    targets.push_back({"peak100", pk.step});
-    for (std::size_t k = ipk; k < samples.size(); ++k)
-      if (samples[k].force <= 0.95 * pk.force)
-      {
-        targets.push_back({"post095", samples[k].step});
-        break;
-      }
-    std::vector<std::pair<long, fs::path>> cks; // regular and replay checkpoints by step
-    for (const auto& dir : {ckdir, rpdir})
-      if (fs::exists(dir))
-        for (const auto& e : fs::directory_iterator(dir))
-        {
-          long       s    = -1;
-          const auto name = e.path().filename().string();
-          if (std::sscanf(name.c_str(), "step_%ld.bin", &s) == 1 && name.size() == 19)
-            cks.push_back({s, e.path()});
-        }
-    std::sort(cks.begin(), cks.end());
-    // any state of this scene will do: every replay starts by loading a checkpoint
-    Simulation          replay(sim.particles(), sim.bonds(), sp.contact, sp.options, sp.platens);
-    std::vector<Sample> dummy;
-    bool                loaded = false;
-    std::ostringstream  pvd, pvdc;
-    for (const auto& [label, step] : targets)
-    {
-      long     best = -1;
-      fs::path best_path;
-      for (const auto& [c, path] : cks)
-        if (c <= step)
-        {
-          best      = c;
-          best_path = path;
-        }
-      if (best < 0)
-        continue;
-      if (!loaded || (best > replay.steps()))
-      {
-        read_checkpoint(best_path.string(), hash, replay, dummy);
-        loaded = true;
-      }
-      if (replay.steps() > step)
-        continue;
-      const long from = replay.steps();
-      while (replay.steps() < step)
-        replay.step();
-      const std::string f1 = "snapshots/particles_" + label + ".vtu";
-      const std::string f2 = "snapshots/cracks_" + label + ".vtu";
-      write_file_atomic((out / f1).string(), particles_vtu(replay));
-      write_file_atomic((out / f2).string(), cracks_vtu(replay.events()));
-      pvd << "<DataSet timestep=\"" << step << "\" file=\"" << f1 << "\"/>\n";
-      pvdc << "<DataSet timestep=\"" << step << "\" file=\"" << f2 << "\"/>\n";
-      const double ref = std::find_if(samples.begin(),
-                                      samples.end(),
-                                      [&](const Sample& s) { return s.step == step; })
-                             ->force;
-      if (replay.platen_force() != ref)
-        log::warning("dem: replayed force at step " + std::to_string(step) +
-                     " differs from the run (" + g(replay.platen_force()) + " vs " + g(ref) + ")");
-      snaps.push_back({{"label", label},
-                       {"step", step},
-                       {"force_N", replay.platen_force()},
-                       {"replayed_from_step", from}});
-    }
-    auto pvd_file = [](const std::string& body)
-    {
-      return "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n"
-             "<Collection>\n" +
-             body + "</Collection>\n</VTKFile>\n";
-    };
-    write_file_atomic((out / "particles.pvd").string(), pvd_file(pvd.str()));
-    write_file_atomic((out / "cracks.pvd").string(), pvd_file(pvdc.str()));
-  }
-  fs::remove_all(rpdir); // replay checkpoints serve the snapshots only (a resume uses checkpoints/)
-
   const long     run_steps = sim.steps() - first_step;
   nlohmann::json j;
   j["scene"]                  = scene_path;
@@ -593,7 +605,13 @@ RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
                   sim.time() > 0 ? 0.5 * sim.platen_displacement() / sim.time() : 0.0},
                  {"mean_speed_to_peak_m_per_s",
                   pk.time > 0 ? 0.5 * pk.displacement / pk.time : 0.0}};
-  j["snapshots"] = snaps;
+  RunResult r;
+  r.events = events; // a copy: the replay below reuses sim
+  if (p.text("run.snapshots") == "yes")
+    j["snapshots"] = write_snapshots(sim, samples, ipk, hash, out, ckdir, rpdir);
+  else
+    j["snapshots"] = nlohmann::json::array();
+  fs::remove_all(rpdir); // replay checkpoints serve the snapshots only (a resume uses checkpoints/)
   j["wall_seconds"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   j["build_seconds"] = std::chrono::duration<double>(t_built - t_start).count();
@@ -604,9 +622,7 @@ RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
   j["particle_steps_per_cpu_second"] =
       loop_cpu_s > 0 ? static_cast<double>(run_steps) * sim.particles().size() / loop_cpu_s : 0.0;
   write_json_summary((out / "summary.json").string(), j, opt.command_line);
-  RunResult r;
   r.samples = std::move(samples);
-  r.events  = events;
   r.summary = j;
   return r;
 }
