@@ -69,8 +69,14 @@ const ccnbd::dem::Specimen3D& specimen()
 
 // The packing as an ESyS-Particle geometry file: every particle (x y z radius id tag 0), every
 // intact bond (id_i id_j tag 1), the bounding box padded by two largest radii. Returns the
-// largest |gap| / (r_i + r_j) of a bonded pair (ESyS's bond is unstressed only at contact).
-double write_esys_geo(const ccnbd::dem::Specimen3D& sp, const std::string& path)
+// number of bonds written and the largest |gap| / (r_i + r_j) of a bonded pair (ESyS's bond is
+// unstressed only at contact).
+struct EsysGeo
+{
+  std::size_t bonds   = 0;
+  double      max_gap = 0;
+};
+EsysGeo write_esys_geo(const ccnbd::dem::Specimen3D& sp, const std::string& path)
 {
   const auto& p = sp.particles;
   const auto& b = sp.bonds;
@@ -113,7 +119,7 @@ double write_esys_geo(const ccnbd::dem::Specimen3D& sp, const std::string& path)
   out << "EndConnect\n";
   if (!out)
     throw std::runtime_error("--write-esys-geo: writing " + path + " failed");
-  return worst;
+  return {n_intact, worst};
 }
 
 // The state of the --from checkpoint (dem::load_run_checkpoint: the scene's hash is checked).
@@ -188,14 +194,10 @@ int main(int argc, char** argv)
     specimen();
     if (!esys_geo.empty())
     {
-      const auto& sp  = specimen();
-      const double gap = write_esys_geo(sp, esys_geo);
-      long         n_intact = 0;
-      for (std::size_t k = 0; k < sp.bonds.size(); ++k)
-        n_intact += sp.bonds.intact[k] ? 1 : 0;
-      std::cerr << "dem_bench: wrote " << esys_geo << " (" << sp.particles.size()
-                << " particles, " << n_intact << " bonds; largest bonded gap "
-                << 100 * gap << " % of r_i + r_j)\n";
+      const EsysGeo geo = write_esys_geo(specimen(), esys_geo);
+      std::cerr << "dem_bench: wrote " << esys_geo << " (" << specimen().particles.size()
+                << " particles, " << geo.bonds << " bonds; largest bonded gap "
+                << 100 * geo.max_gap << " % of r_i + r_j)\n";
     }
     if (!from_path.empty()) // a bad checkpoint stops here, before any timing
     {

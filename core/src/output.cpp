@@ -13,8 +13,8 @@
 namespace ccnbd
 {
 // The content goes straight to `path.tmp.<pid>` (a checkpoint of the paper-resolution scene is
-// 280 MB: buffered in memory first, it tripled the run's peak resident set), then a rename; on
-// any failure, a throwing writer included, the temporary is removed and the target untouched.
+// 280 MB; it is not held in memory a second time), then a rename; on any failure, a throwing
+// writer included, the temporary is removed and the target untouched.
 void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& writer)
 {
   namespace fs = std::filesystem;

@@ -2,6 +2,7 @@
 
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/log.hpp"
+#include "ccnbd/core/numbers.hpp"
 #include "ccnbd/core/output.hpp"
 #include "ccnbd/core/version.hpp"
 #include "ccnbd/dem/calibrated_material.hpp"
@@ -14,7 +15,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 namespace ccnbd::dem
@@ -180,10 +180,8 @@ CalibrationResponse evaluate(const CalibrationOptions& o,
     const std::string key  = run.scene_text + "\n# " + version_string();
     if (std::filesystem::exists(done))
     {
-      std::ifstream     in(done);
-      std::stringstream ss;
-      ss << in.rdbuf();
-      const auto j = nlohmann::json::parse(ss.str(), nullptr, false);
+      const auto j =
+          nlohmann::json::parse(read_text_file(done, "calibration run response"), nullptr, false);
       if (j.is_object() && j.value("key", "") == key && j.contains("response"))
       {
         log::info("calibration: " + run.dir + " reused (same scene, same version)");

@@ -257,6 +257,8 @@ void load_run_checkpoint(const std::string& path,
   read_checkpoint(path, fnv1a64(scene.params.to_string()), sim, samples, option);
 }
 
+namespace
+{
 // The snapshots (docs/dem-model.md Sect. 9): VTU at 60, 75, 90, 95 and 100 % of the peak and
 // at 95 % after it, by deterministic replay from the checkpoints (the targets are known only
 // after the run) into `replay`: any simulation of this scene, as every replay starts by loading
@@ -356,6 +358,7 @@ nlohmann::json write_snapshots(Simulation&                replay,
   }
   return snaps;
 }
+} // namespace
 
 RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
 {
