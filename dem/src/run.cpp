@@ -562,6 +562,11 @@ RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
   j["time_step_s"]            = sim.dt();
   j["critical_time_step_s"]   = sp.dt_critical;
   j["safety_factor"]          = sp.options.safety_factor;
+  j["density_scaling"]        = {{"quantile", sp.density_scaling.quantile},
+                                 {"scaled_particles", sp.density_scaling.scaled_particles},
+                                 {"max_inertia_factor", sp.density_scaling.max_factor},
+                                 {"added_mass_fraction", sp.density_scaling.added_mass_fraction},
+                                 {"critical_time_step_unscaled_s", sp.density_scaling.dt_unscaled}};
   j["stop_reason"]            = stop_reason;
   j["packing"]                = {{"solid_fraction_packed", sp.packing.solid_fraction},
                                  {"solid_fraction", sp.solid_fraction},
@@ -604,6 +609,9 @@ RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
   j["platen"] = {{"servo", p.text("platen.servo")},
                  {"servo_ratio", p.real("platen.servo_ratio")},
                  {"set_speed_m_per_s", p.real("platen.step_displacement") / sim.dt()},
+                 {"elastic_speed_factor", p.real("platen.elastic_speed_factor")},
+                 {"step_at_first_break", events.empty() ? -1L : events.front().step},
+                 {"force_at_first_break_N", events.empty() ? 0.0 : events.front().force},
                  {"mean_speed_m_per_s",
                   sim.time() > 0 ? 0.5 * sim.platen_displacement() / sim.time() : 0.0},
                  {"mean_speed_to_peak_m_per_s",

@@ -115,6 +115,13 @@ ParameterSet scene_parameters()
                  "quasi-static control (docs/dem-model.md Eq. 18a): energy_ratio slows the "
                  "platens from the first broken bond on while the kinetic energy exceeds "
                  "platen.servo_ratio times the strain energy; none: constant speed");
+  p.declare_real("platen.elastic_speed_factor",
+                 1.0,
+                 Range::closed(1.0, 100.0),
+                 "-",
+                 "the set speed times this factor until the first bond breaks (the elastic part, "
+                 "which does not depend on the speed, docs/dem-model.md Eq. 18b); 1: off; > 1 "
+                 "needs platen.servo = energy_ratio, which then waits out the vibrations");
   p.declare_real("platen.servo_ratio",
                  1e-3,
                  Range::open(0.0, 1.0),
@@ -158,6 +165,13 @@ ParameterSet scene_parameters()
                  Range{0.0, 5.0, false, true},
                  "-",
                  "time step = safety_factor * critical time step (stable below about 1)");
+  p.declare_real("time.density_scaling_quantile",
+                 0.0,
+                 Range{0.0, 0.5, true, true},
+                 "-",
+                 "local density scaling (docs/dem-model.md Eq. 21a): the inertia of every particle "
+                 "whose own critical step lies below this quantile of all of them is raised to "
+                 "meet it, so the time step follows the quantile; 0: off (the smallest limit)");
   p.declare_real("time.damping",
                  0.7,
                  Range{0.0, 1.0, true, false},
@@ -362,6 +376,12 @@ Scene read_scene(const std::string& path)
   if (s.shape == "ccnbd" && p.real("scene.kerf_width") < 2 * s.material.radius_max)
     log::warning(path + ": scene.kerf_width = " + num(p.real("scene.kerf_width")) +
                  " m is below 2 radius_max: particles on both faces of the notch can touch");
+  if (p.real("platen.elastic_speed_factor") > 1 && p.text("platen.servo") != "energy_ratio")
+    throw InputError(path + ": key 'platen.elastic_speed_factor': value " +
+                     num(p.real("platen.elastic_speed_factor")) +
+                     " needs platen.servo = energy_ratio (valid: 1 when platen.servo = " +
+                     p.text("platen.servo") +
+                     "; without the servo the fast elastic part's vibrations run into the failure)");
   jaw_radius(p, s); // its checks, before the packing
   return s;
 }
@@ -489,6 +509,12 @@ Specimen3D build_specimen(const Scene& scene, int threads)
                                      m.contact_kn_ks,
                                      p.real("platen.friction"),
                                      p.real("platen.stiffness_factor"));
+  out.platens.elastic_speed_factor = p.real("platen.elastic_speed_factor");
+  // Eq. 21a, then Eq. 21 on the scaled inertia.
+  out.density_scaling = scale_density(
+      out.particles,
+      Simulation::particle_time_steps(out.particles, out.bonds, out.contact, &out.platens.law),
+      p.real("time.density_scaling_quantile"));
   out.dt_critical =
       Simulation::critical_time_step(out.particles, out.bonds, out.contact, &out.platens.law);
   out.options.safety_factor = p.real("time.safety_factor");

@@ -713,7 +713,9 @@ void Simulation::update_books_and_check()
         platens_.servo && n_broken_ > 0
             ? servo_speed_factor(platens_, books_.kinetic, books_.contact + books_.bond)
             : 1.0;
-    const double s = platens_.step_displacement * ramp * servo;
+    // Eq. 18b: faster while no bond has broken (the elastic part).
+    const double elastic = n_broken_ == 0 ? platens_.elastic_speed_factor : 1.0;
+    const double s       = platens_.step_displacement * ramp * servo * elastic;
     xl_next        = platens_.x_left + s;
     xr_next        = platens_.x_right - s;
     books_.work += force_left_ * 0.5 * (xl_next - x_left_prev_) +

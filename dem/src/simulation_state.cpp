@@ -10,12 +10,12 @@
 
 namespace ccnbd::dem
 {
-// docs/dem-model.md Eq. 21: dt_crit = min_i min(sqrt(m_i / K_t,i), sqrt(I_i / K_r,i)), with
-// the stiffness sums of every bond of i plus contacts up to 8 neighbours and a platen.
-double Simulation::critical_time_step(const ParticleStore&    p,
-                                      const BondStore&        b,
-                                      const LinearContactLaw& contact,
-                                      const PlatenContactLaw* platen)
+// docs/dem-model.md Eq. 21: each particle's limit min(sqrt(m_i / K_t,i), sqrt(I_i / K_r,i)),
+// with the stiffness sums of every bond of i plus contacts up to 8 neighbours and a platen.
+std::vector<double> Simulation::particle_time_steps(const ParticleStore&    p,
+                                                    const BondStore&        b,
+                                                    const LinearContactLaw& contact,
+                                                    const PlatenContactLaw* platen)
 {
   const std::size_t   n = p.size();
   std::vector<double> kt(n, 0), kr(n, 0);
@@ -32,7 +32,7 @@ double Simulation::critical_time_step(const ParticleStore&    p,
       ++nb[i];
     }
   }
-  double dt = 1e300;
+  std::vector<double> dt(n);
   for (std::size_t i = 0; i < n; ++i)
   {
     const double r = p.radius[i], kn = contact.kn(r, r), ks = contact.ks(r, r);
@@ -43,8 +43,19 @@ double Simulation::critical_time_step(const ParticleStore&    p,
       Kt += platen->kn(r) + platen->ks(r);
       Kr += platen->ks(r) * r * r;
     }
-    dt = std::fmin(dt, std::sqrt(std::fmin(p.mass[i] / Kt, p.inertia[i] / Kr)));
+    dt[i] = std::sqrt(std::fmin(p.mass[i] / Kt, p.inertia[i] / Kr));
   }
+  return dt;
+}
+
+double Simulation::critical_time_step(const ParticleStore&    p,
+                                      const BondStore&        b,
+                                      const LinearContactLaw& contact,
+                                      const PlatenContactLaw* platen)
+{
+  double dt = 1e300;
+  for (const double d : particle_time_steps(p, b, contact, platen))
+    dt = std::fmin(dt, d);
   return dt;
 }
 

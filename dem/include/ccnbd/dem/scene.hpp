@@ -4,6 +4,7 @@
 #pragma once
 
 #include "ccnbd/core/params.hpp"
+#include "ccnbd/dem/density_scaling.hpp"
 #include "ccnbd/dem/material.hpp"
 #include "ccnbd/dem/packing.hpp"
 #include "ccnbd/dem/simulation.hpp"
@@ -45,7 +46,8 @@ struct Specimen3D
   double            coordination   = 0; ///< 2 bonds / particles
   long              removed_kerf = 0, removed_flats = 0, removed_loose = 0;
   long              unbreakable_bonds = 0; ///< in the platen zones (platen.unbreakable_depth)
-  double            dt_critical = 0;
+  double            dt_critical = 0; ///< Eq. 21, after the density scaling
+  DensityScaling    density_scaling;
 };
 
 Specimen3D build_specimen(const Scene& scene, int threads);

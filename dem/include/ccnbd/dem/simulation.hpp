@@ -46,6 +46,9 @@ struct Platens
   bool             enabled = false;
   double           x_left = 0, x_right = 0; ///< current positions [m]
   double           step_displacement = 0;   ///< travel of each platen per step [m]
+  /// The set speed is step_displacement times this factor until the first bond breaks (the
+  /// elastic part, docs/dem-model.md Sect. 6, Eq. 18b); 1: the same speed throughout.
+  double           elastic_speed_factor = 1;
   long             ramp_steps        = 0;   ///< linear speed ramp at the start
   /// Curved jaws (loading arcs, docs/dem-model.md Sect. 6): > 0, each platen is the cylinder of
   /// this radius about z that touches the plane x = x_left (x_right) at y = 0, concave towards
@@ -122,11 +125,17 @@ public:
              SimulationOptions options,
              Platens           platens = {});
 
-  /// Critical time step estimate sqrt(min(m/K_t, I/K_r)) (docs/dem-model.md Eq. 21).
+  /// Critical time step estimate sqrt(min(m/K_t, I/K_r)) (docs/dem-model.md Eq. 21): the
+  /// smallest of particle_time_steps().
   static double critical_time_step(const ParticleStore&    p,
                                    const BondStore&        b,
                                    const LinearContactLaw& contact,
                                    const PlatenContactLaw* platen);
+  /// Each particle's own limit min(sqrt(m_i/K_t,i), sqrt(I_i/K_r,i)) of Eq. 21 [s].
+  static std::vector<double> particle_time_steps(const ParticleStore&    p,
+                                                 const BondStore&        b,
+                                                 const LinearContactLaw& contact,
+                                                 const PlatenContactLaw* platen);
 
   void step();
   void run(long n_steps);
