@@ -17,7 +17,8 @@ factor for the displacement).
         [--jobs 2] [--threads 1] [--variants base,dt10,...] [--E 3.66 --nu 0.28]
 
 Writes DIR/runs.csv (one row per run), DIR/variants.csv and DIR/study.md (the table). Finished
-runs (DIR/<variant>/s<seed>/gmethod/gmethod.json) are reused.
+runs (DIR/<variant>/s<seed>/gmethod/gmethod.json) are reused. The study runs a copy of
+BUILD/cli/ccnbd (DIR/ccnbd), so the tree can be rebuilt meanwhile.
 """
 import argparse
 import concurrent.futures as cf
@@ -26,6 +27,7 @@ import json
 import math
 import os
 import re
+import shutil
 import statistics
 import subprocess
 import sys
@@ -36,14 +38,26 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 VARIANTS = {
     "base": ({}, 1.0, "unaccelerated (the scene)"),
     "dt10": ({"time.safety_factor": "1.0"}, 1.0, "time step: safety factor 1.0"),
-    "dt13": ({"time.safety_factor": "1.3"}, 1.0, "time step: safety factor 1.3 (stability probe)"),
+    "dt13": ({"time.safety_factor": "1.3"}, 1.0, "time step: safety factor 1.3"),
+    "dt16": ({"time.safety_factor": "1.6"}, 1.0, "time step: safety factor 1.6 (stability probe)"),
+    "dt20": ({"time.safety_factor": "2.0"}, 1.0, "time step: safety factor 2.0 (stability probe)"),
     "elastic4": ({"platen.elastic_speed_factor": "4"}, 1.0, "4x set speed until the first break"),
+    "elastic8": ({"platen.elastic_speed_factor": "8"}, 1.0, "8x set speed until the first break"),
     "speed2": ({}, 2.0, "2x set speed throughout (servo on)"),
     "ds10": ({"time.density_scaling_quantile": "0.1"}, 1.0, "density scaling, quantile 0.1"),
     "ds25": ({"time.density_scaling_quantile": "0.25"}, 1.0, "density scaling, quantile 0.25"),
     "all": ({"time.safety_factor": "1.0", "platen.elastic_speed_factor": "4",
              "time.density_scaling_quantile": "0.1"}, 2.0,
             "all four: f_s 1.0, elastic 4x, 2x speed, density quantile 0.1"),
+    "fast": ({"time.safety_factor": "1.3", "platen.elastic_speed_factor": "4",
+              "time.density_scaling_quantile": "0.1"}, 1.0,
+             "f_s 1.3, elastic 4x, density quantile 0.1 (set speed unchanged)"),
+    "fast2": ({"time.safety_factor": "1.3", "platen.elastic_speed_factor": "4",
+               "time.density_scaling_quantile": "0.1"}, 2.0,
+              "f_s 1.3, elastic 4x, density quantile 0.1, 2x set speed"),
+    "fast2e8": ({"time.safety_factor": "1.3", "platen.elastic_speed_factor": "8",
+                 "time.density_scaling_quantile": "0.1"}, 2.0,
+                "f_s 1.3, elastic 8x, density quantile 0.1, 2x set speed"),
 }
 
 
@@ -140,7 +154,13 @@ def one_run(a, lines, values, scene_dir, name, seed_k, dt_base):
             return {"variant": name, "seed": seed, "status": "gmethod failed"}
     s = json.load(open(summ))
     g = json.load(open(gm))
-    return {"variant": name, "seed": s["seed"], "status": "ok",
+    # A peak at the first breaks (summary.json peak_at_first_break) is a dynamic overshoot, not a
+    # fracture peak: the run counts as failed.
+    status = "ok"
+    if s.get("peak_at_first_break", s["platen"].get("force_at_first_break_N", 0) > 0.9 * s["peak_force_N"]):
+        status = "false peak: at the first breaks (%.0f of %.0f N)" % (
+            s["platen"].get("force_at_first_break_N", 0), s["peak_force_N"])
+    return {"variant": name, "seed": s["seed"], "status": status,
             "time_step_s": s["time_step_s"], "steps": s["steps"],
             "step_at_first_break": s["platen"].get("step_at_first_break", -1),
             "step_at_peak": s["step_at_peak"], "P_max_N": s["peak_force_N"],
@@ -163,7 +183,11 @@ def main():
     ap.add_argument("--E", type=float, default=3.66, help="GPa, for the G-method")
     ap.add_argument("--nu", type=float, default=0.28)
     a = ap.parse_args()
-    a.ccnbd = os.path.join(a.build, "cli", "ccnbd")
+    # A copy of the program: rebuilding the tree during a long study must not swap it mid-run.
+    os.makedirs(a.out, exist_ok=True)
+    a.ccnbd = os.path.join(a.out, "ccnbd")
+    shutil.copy2(os.path.join(a.build, "cli", "ccnbd"), a.ccnbd + ".tmp")
+    os.replace(a.ccnbd + ".tmp", a.ccnbd)
     names = a.variants.split(",")
     for n in names:
         if n not in VARIANTS:

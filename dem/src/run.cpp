@@ -604,11 +604,25 @@ RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
                     {"fraction_near_platens_at_peak",
                      at_peak ? static_cast<double>(near_platens) / at_peak : 0.0}};
   j["ejected_particles"] = sim.ejected_particles();
+  // A peak at the first breaks is no fracture peak: the force fell before the crack ran (a
+  // dynamic overshoot relaxing, measured with platen.elastic_speed_factor = 8 and twice the
+  // speed at level 1, docs/dem-model.md Sect. 10). Genuine peaks come at 1.6-2 times the
+  // force of the first break.
+  const double first_break_force = events.empty() ? 0.0 : events.front().force;
+  const bool   peak_at_first_break =
+      stop_reason != "max_steps" && !events.empty() && first_break_force > 0.9 * pk.force;
+  j["peak_at_first_break"] = peak_at_first_break;
+  if (peak_at_first_break)
+    log::warning("dem: the peak (" + g(pk.force) + " N) lies at the first bond breaks (" +
+                 g(first_break_force) +
+                 " N): the force fell before the crack ran, a dynamic overshoot, not a fracture "
+                 "peak; lower platen.elastic_speed_factor or the platen speed");
   // Platen control (docs/dem-model.md Eq. 18a): the mean speed of each platen over the run is
   // below the set speed where the servo slowed it.
   j["platen"] = {{"servo", p.text("platen.servo")},
                  {"servo_ratio", p.real("platen.servo_ratio")},
-                 {"set_speed_m_per_s", p.real("platen.step_displacement") / sim.dt()},
+                 {"set_speed_m_per_s", sp.platens.step_displacement / sim.dt()},
+                 {"step_displacement_m", sp.platens.step_displacement},
                  {"elastic_speed_factor", p.real("platen.elastic_speed_factor")},
                  {"step_at_first_break", events.empty() ? -1L : events.front().step},
                  {"force_at_first_break_N", events.empty() ? 0.0 : events.front().force},

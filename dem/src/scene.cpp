@@ -105,6 +105,13 @@ ParameterSet scene_parameters()
                  pos,
                  "m",
                  "travel of each platen per time step (paper: about 5e-9 m)");
+  p.declare_real("platen.set_speed",
+                 0.0,
+                 Range::closed(0.0, 100.0),
+                 "m/s",
+                 "set speed of each platen; > 0: platen.step_displacement = set_speed * time "
+                 "step, so the speed stays when the time step changes (time.safety_factor, "
+                 "time.density_scaling_quantile); 0: platen.step_displacement sets it");
   p.declare_integer("platen.ramp_steps",
                     500,
                     Range::closed(0, 1e9),
@@ -376,6 +383,19 @@ Scene read_scene(const std::string& path)
   if (s.shape == "ccnbd" && p.real("scene.kerf_width") < 2 * s.material.radius_max)
     log::warning(path + ": scene.kerf_width = " + num(p.real("scene.kerf_width")) +
                  " m is below 2 radius_max: particles on both faces of the notch can touch");
+  const auto given = [&p](const std::string& key)
+  {
+    for (const auto& e : p.entries())
+      if (e.name == key)
+        return e.set_by_file;
+    return false;
+  };
+  if (p.real("platen.set_speed") > 0 && given("platen.step_displacement"))
+    throw InputError(path + ": key 'platen.set_speed': value " + num(p.real("platen.set_speed")) +
+                     " m/s and platen.step_displacement = " +
+                     num(p.real("platen.step_displacement")) +
+                     " m both set the platen speed (valid: one of them; set_speed = 0 to use "
+                     "step_displacement)");
   if (p.real("platen.elastic_speed_factor") > 1 && p.text("platen.servo") != "energy_ratio")
     throw InputError(path + ": key 'platen.elastic_speed_factor': value " +
                      num(p.real("platen.elastic_speed_factor")) +
@@ -519,6 +539,8 @@ Specimen3D build_specimen(const Scene& scene, int threads)
       Simulation::critical_time_step(out.particles, out.bonds, out.contact, &out.platens.law);
   out.options.safety_factor = p.real("time.safety_factor");
   out.options.dt            = out.options.safety_factor * out.dt_critical;
+  if (p.real("platen.set_speed") > 0)
+    out.platens.step_displacement = p.real("platen.set_speed") * out.options.dt;
   out.options.damping       = p.real("time.damping");
   out.options.skin          = p.real("time.skin") * rmin;
   out.options.threads       = threads;

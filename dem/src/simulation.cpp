@@ -725,7 +725,7 @@ void Simulation::update_books_and_check()
   if (!std::isfinite(internal) || !std::isfinite(books_.work))
     throw SimulationError("dem: the energy became non-finite at step " + std::to_string(step_) +
                           ": the time step is unstable (time.safety_factor = " +
-                          fmt(opt_.safety_factor) + "; keep it <= 0.5)");
+                          fmt(opt_.safety_factor) + "; keep it <= 1.3)");
   // Energy from nowhere: more than 10 % of all the energy that has passed through the books,
   // and more than the strain energy of ten bonds at their tensile strength (1e-9 J without
   // bonds). A stable run stays near 1 % (docs/dem-model.md Sect. 8).
@@ -738,7 +738,18 @@ void Simulation::update_books_and_check()
     throw SimulationError("dem: energy grows without work at step " + std::to_string(step_) +
                           " (internal energy exceeds the work done by " + fmt(excess) + " J of " +
                           fmt(scale) + " J): the time step is unstable (time.safety_factor = " +
-                          fmt(opt_.safety_factor) + "; keep it <= 0.5)");
+                          fmt(opt_.safety_factor) + "; keep it <= 1.3)");
+  // The damping work cannot be negative in a stable run: a step's term, -dt Fd . (v + v')/2
+  // (Eq. 19, Fd against sgn v), is negative only when a velocity component flips sign and grows
+  // from one step to the next, the two-step oscillation of a local instability. The energy growth above
+  // can miss that instability, because the damping then burns the energy a blown-up bond creates
+  // (measured: time.safety_factor = 2 at level 1, two seeds in five, docs/dem-model.md Sect. 10).
+  // (E_b and E_broken are booked incrementally and may dip below zero in a healthy run.)
+  if (books_.damping < -0.01 * scale && -books_.damping > e_bond)
+    throw SimulationError("dem: the damping work E_d became negative (" + fmt(books_.damping) +
+                          " J) at step " + std::to_string(step_) +
+                          ": the time step is unstable (time.safety_factor = " +
+                          fmt(opt_.safety_factor) + "; keep it <= 1.3)");
   travel_ += (xl_next - platens_.x_left) + (platens_.x_right - xr_next);
   x_left_prev_     = platens_.x_left;
   x_right_prev_    = platens_.x_right;

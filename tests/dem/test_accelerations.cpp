@@ -15,6 +15,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 using namespace ccnbd;
@@ -219,4 +220,130 @@ TEST(DemAccelerations, BadValuesAreRefusedWithTheKeyValueAndRange)
   EXPECT_NE(m3.find("density_scaling_quantile"), std::string::npos) << m3;
   EXPECT_NE(m3.find("0.7"), std::string::npos) << m3;
   EXPECT_NE(m3.find("[0, 0.5]"), std::string::npos) << m3;
+}
+
+// platen.set_speed keeps the speed in m/s when the time step changes: the step displacement is
+// set_speed * dt at either safety factor; giving both set_speed and step_displacement is refused.
+TEST(DemAccelerations, SetSpeedInMetresPerSecondFollowsTheTimeStep)
+{
+  for (const double fs : {0.3, 0.6})
+  {
+    std::ostringstream extra;
+    extra << "[platen]\nset_speed = 0.4\nramp_steps = 200\n[time]\nsafety_factor = " << fs
+          << "\n";
+    const Specimen3D sp = build_specimen(read_scene(tiny_variant("speed", extra.str())), 1);
+    EXPECT_DOUBLE_EQ(sp.platens.step_displacement, 0.4 * sp.options.dt) << fs;
+    EXPECT_NEAR(sp.options.dt, fs * sp.dt_critical, 1e-15);
+  }
+  const std::string m = refusal(tiny_variant(
+      "bad_speed", "[platen]\nset_speed = 0.4\nstep_displacement = 2e-8\n" + short_run));
+  EXPECT_NE(m.find("'platen.set_speed': value 0.4 m/s and platen.step_displacement = 2e-08 m "
+                   "both set the platen speed"),
+            std::string::npos)
+      << m;
+}
+
+namespace
+{
+// ccnbd-c8-level1.toml with the specimen file's path made absolute, `replace` (key = value
+// lines of any section) put in place of the scene's own lines for those keys, and the lines of
+// `add` ("[section]" -> text) right after that section's header.
+std::string level1_variant(const std::string&                        name,
+                           const std::map<std::string, std::string>& replace,
+                           const std::map<std::string, std::string>& add = {})
+{
+  const fs::path d = fs::temp_directory_path() / ("ccnbd_test_dem_accel_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  std::ifstream in(CCNBD_SOURCE_DIR "/data/scenes/ccnbd-c8-level1.toml");
+  std::string   out, line;
+  while (std::getline(in, line))
+  {
+    const auto key = line.substr(0, line.find_first_of(" ="));
+    if (key == "specimens")
+      line = "specimens = " CCNBD_SOURCE_DIR "/data/dazhou-ccnbd.csv";
+    else if (replace.count(key))
+      line = key + " = " + replace.at(key);
+    out += line + "\n";
+    if (add.count(line))
+      out += add.at(line);
+  }
+  std::ofstream((d / "scene.toml").string()) << out;
+  return (d / "scene.toml").string();
+}
+} // namespace
+
+// Where the time step fails: at safety factor 2 the level-1 disc of seed 8 (stable at 1.6 in 5
+// seeds of 5, docs/dem-model.md Sect. 10) blows up locally near step 270. The damping burns the
+// energy of the blown-up bonds, so the energy-growth check misses it; the damping work (and a
+// bond's strain energy) turns negative, and the run stops with that diagnosis and no results
+// (before this check it ran on and stopped at a 89 N "peak").
+TEST(DemAccelerations, LocalInstabilityIsStoppedWithTheBookThatWentNegative)
+{
+  const std::string scene = level1_variant("unstable", {{"safety_factor", "2.0"}});
+  RunOptions        o;
+  o.out_dir   = (fs::path(scene).parent_path() / "out").string();
+  o.max_steps = 600;
+  o.threads   = 2;
+  try
+  {
+    run_scene(scene, o);
+    FAIL() << "no error";
+  }
+  catch (const SimulationError& e)
+  {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("became negative"), std::string::npos) << m;
+    EXPECT_NE(m.find("time.safety_factor = 2"), std::string::npos) << m;
+  }
+  EXPECT_FALSE(fs::exists(fs::path(o.out_dir) / "summary.json"));
+  // The same disc at 1.3 runs those steps.
+  const std::string ok = level1_variant("stable", {{"safety_factor", "1.3"}});
+  o.out_dir            = (fs::path(ok).parent_path() / "out").string();
+  EXPECT_NO_THROW(run_scene(ok, o));
+}
+
+// A peak at the first breaks is flagged: with 8x the set speed until the first break and twice
+// the speed after it, the level-1 disc of seed 9 breaks its first bonds in the overshoot of the
+// fast elastic loading, the force relaxes by 5 % and the run stops there (measured: 10 AE
+// events, against 162 unaccelerated). The unaccelerated run of that seed is not flagged.
+TEST(DemAccelerations, PeakAtTheFirstBreaksIsFlagged)
+{
+  // The study's scene (scripts/dem-acceleration-study.py, variant fast2e8, seed 9): the set
+  // speed 2 x 0.077 m/s at the time step of safety factor 1.3 and density quantile 0.1, the ramp
+  // and the sampling of the same seconds as the scene's.
+  const std::string scene =
+      level1_variant("falsepeak",
+                     {{"seed", "9"},
+                      {"safety_factor", "1.3"},
+                      {"step_displacement", "1.06247e-07"},
+                      {"ramp_steps", "235"},
+                      {"stop_force_fraction", "0.95"},
+                      {"sample_interval", "9"}},
+                     {{"[time]", "density_scaling_quantile = 0.1\n"},
+                      {"[platen]", "elastic_speed_factor = 8\n"}});
+  RunOptions o;
+  o.out_dir   = (fs::path(scene).parent_path() / "out").string();
+  o.max_steps = 3000;
+  o.threads   = 2;
+  const auto j = run_scene(scene, o).summary;
+  EXPECT_TRUE(j["peak_at_first_break"].get<bool>()) << j["peak_force_N"] << " N, first break "
+                                                    << j["platen"]["force_at_first_break_N"];
+  // With 4x (variant fast2) the same seed runs to a fracture peak (5088 N, first break at
+  // 0.55 of it, 166 AE events): not flagged.
+  const std::string ok = level1_variant("truepeak",
+                                        {{"seed", "9"},
+                                         {"safety_factor", "1.3"},
+                                         {"step_displacement", "1.06247e-07"},
+                                         {"ramp_steps", "235"},
+                                         {"stop_force_fraction", "0.95"},
+                                         {"sample_interval", "9"}},
+                                        {{"[time]", "density_scaling_quantile = 0.1\n"},
+                                         {"[platen]", "elastic_speed_factor = 4\n"}});
+  o.out_dir     = (fs::path(ok).parent_path() / "out").string();
+  o.max_steps   = 20000;
+  const auto k  = run_scene(ok, o).summary;
+  EXPECT_FALSE(k["peak_at_first_break"].get<bool>());
+  EXPECT_GT(k["peak_force_N"].get<double>(), 1.5 * k["platen"]["force_at_first_break_N"].get<double>());
+  EXPECT_GT(k["ae"]["events"].get<long>(), 100);
 }
