@@ -109,7 +109,7 @@ void add_cohesive(CLI::App& app, Common& common)
       ->check(CLI::ExistingFile);
   cmd->add_option("--specimen", opt->specimen, "specimen name")->required();
   cmd->add_option("-o,--out", opt->out, "output folder")->required();
-  cmd->add_option("--params", opt->params, "parameter file (TOML subset; see parameters.toml)");
+  cmd->add_option("--params", opt->params, "parameter file (TOML; see parameters.toml)");
   cmd->add_option("--mesh-params", opt->mesh_params, "mesh parameter file (section [mesh])");
   cmd->add_option("--set", opt->sets, "override one parameter: key=value (repeatable)");
   cmd->add_option("--reference", opt->reference,

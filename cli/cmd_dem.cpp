@@ -29,7 +29,7 @@ void add_dem(CLI::App& app, Common& common)
       "(defaults: Table 2 of the paper). The output is itself a valid material file.");
   mat->add_option("-m,--material",
                   opt->material,
-                  "material file (TOML subset, SI units); omitted: the defaults")
+                  "material file (TOML, SI units); omitted: the defaults")
       ->check(CLI::ExistingFile);
   mat->add_option("-o,--out", opt->out, "write the used parameters here instead of stdout");
   mat->callback(
@@ -59,7 +59,7 @@ void add_dem(CLI::App& app, Common& common)
       "force_displacement.csv, energy.csv, ae_events.csv, summary.json, used_parameters.toml, "
       "VTU/PVD snapshots (60, 75, 90, 95, 100 % of the peak, post-peak 95 %) and checkpoints into "
       "DIR. Results do not depend on --threads.");
-  run->add_option("scene", ra->scene, "scene file (TOML subset, SI units)")
+  run->add_option("scene", ra->scene, "scene file (TOML, SI units)")
       ->required()
       ->check(CLI::ExistingFile);
   run->add_option("-o,--out", ra->out, "output folder")->required();

@@ -450,7 +450,7 @@ void add_common(CLI::App* cmd, FrontArgs& a)
     ->check(CLI::ExistingFile);
   cmd->add_option("--specimen", a.specimen, "specimen name (may be left out for a one-row file)");
   cmd->add_option("-o,--out", a.out, "output folder")->required();
-  cmd->add_option("--params", a.params, "FEM parameter file (TOML subset; see parameters.toml)");
+  cmd->add_option("--params", a.params, "FEM parameter file (TOML; see parameters.toml)");
   cmd->add_option("--mesh-params", a.mesh_params, "mesh parameter file (section [mesh])");
   cmd->add_option("--set", a.sets, "override one parameter: key=value (repeatable)");
 }

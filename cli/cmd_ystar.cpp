@@ -96,7 +96,7 @@ void add_ystar(CLI::App& app, Common& common)
       ->check(CLI::ExistingFile);
   cmd->add_option("--specimen", opt->specimen, "only this specimen (name); results go to --out");
   cmd->add_option("-o,--out", opt->out, "output folder (one sub-folder per specimen)")->required();
-  cmd->add_option("--params", opt->params, "FEM parameter file (TOML subset; see parameters.toml)");
+  cmd->add_option("--params", opt->params, "FEM parameter file (TOML; see parameters.toml)");
   cmd->add_option("--mesh-params", opt->mesh_params, "mesh parameter file (section [mesh])");
   cmd->add_option("--set", opt->sets, "override one parameter: key=value (repeatable)");
   cmd->add_flag("--convergence",

@@ -44,7 +44,7 @@ void add_ystar_table(CLI::App& app, Common& common)
       "uv_table.csv, held_out.csv, references.csv, ystar_table.json, charts and parameters.toml. "
       "Exit status 3: stopped by --max-members before the table was complete.");
   cmd->add_option("-o,--out", opt->out, "output folder (resumes what it holds)")->required();
-  cmd->add_option("--params", opt->params, "FEM parameter file of ccnbd ystar (TOML subset)");
+  cmd->add_option("--params", opt->params, "FEM parameter file of ccnbd ystar (TOML)");
   cmd->add_option("--mesh-params", opt->mesh_params, "mesh parameter file (section [mesh])");
   cmd->add_option("--table-params", opt->table_params, "grid parameter file (section [table])");
   cmd->add_option("--set", opt->sets,

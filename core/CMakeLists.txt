@@ -23,4 +23,5 @@ add_library(ccnbd_core
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 target_include_directories(ccnbd_core PUBLIC include)
 target_compile_features(ccnbd_core PUBLIC cxx_std_17)
-target_link_libraries(ccnbd_core PUBLIC nlohmann_json::nlohmann_json PRIVATE Eigen3::Eigen)
+target_link_libraries(ccnbd_core PUBLIC nlohmann_json::nlohmann_json PRIVATE Eigen3::Eigen
+                      tomlplusplus::tomlplusplus)

@@ -72,7 +72,7 @@ def read_scene(path):
             continue
         m = re.match(r"^([A-Za-z_]+)\s*=\s*([^#\s]+)", ln)
         if m:
-            values.setdefault(sec + "." + m.group(1), m.group(2))
+            values.setdefault(sec + "." + m.group(1), m.group(2).strip("\"'"))
     return lines, values
 
 
@@ -100,7 +100,7 @@ def write_variant(lines, scene_dir, overrides, path):
                 out.append(m.group(1) + " = " + todo.pop(key))
                 continue
             if key == "scene.specimens":
-                out.append("specimens = " + os.path.normpath(os.path.join(scene_dir, m.group(2))))
+                out.append('specimens = "%s"' % os.path.normpath(os.path.join(scene_dir, m.group(2).strip("\"'"))))
                 continue
         out.append(ln)
     if sec:

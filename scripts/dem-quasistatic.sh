@@ -29,7 +29,7 @@ fi
 [ -f "$scene" ] || { echo "dem-quasistatic: no scene file $scene" >&2; exit 2; }
 mkdir -p "$out"
 scene_dir=$(cd "$(dirname "$scene")" && pwd)
-get() { sed -n "s/^$1 *= *\([^ #]*\).*/\1/p" "$scene" | head -n 1; }
+get() { sed -n "s/^$1 *= *\([^ #]*\).*/\1/p" "$scene" | head -n 1 | tr -d "\"'"; }
 v=$(get step_displacement)
 ramp=$(get ramp_steps)
 steps=$(get max_steps)
@@ -56,7 +56,7 @@ variant() {
     /^[A-Za-z_]+ *=/ {
       name = $1; sub(/=.*/, "", name); gsub(/ /, "", name)
       if ((sec "." name) in val) { print name " = " val[sec "." name]; done[sec "." name] = 1; next }
-      if (sec == "scene" && name == "specimens") { print "specimens = " spec; next }
+      if (sec == "scene" && name == "specimens") { print "specimens = \"" spec "\""; next }
     }
     { print }
     END {

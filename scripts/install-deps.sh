@@ -11,6 +11,7 @@ packages=(
   libeigen3-dev                           # small dense linear algebra
   libboost-dev                            # Boost.Math: the F and t distributions (compare/stats)
   libcli11-dev nlohmann-json3-dev         # command line, JSON summaries
+  libtomlplusplus-dev                     # TOML scene and parameter files (core/params)
   libgtest-dev googletest libbenchmark-dev  # tests and benchmarks
   librsvg2-bin python3                    # PNG copies of the SVG figures (rsvg-convert), report checks
 )

@@ -2,7 +2,11 @@
 
 #include "ccnbd/core/error.hpp"
 
+#include <toml++/toml.h>
+
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -68,10 +72,9 @@ void ParameterSet::declare_text(const std::string&              name,
   entries_.push_back(e);
 }
 
-void ParameterSet::set(const std::string& name, const std::string& value, const std::string& where)
+ParameterSet::Entry& ParameterSet::entry(const std::string& name, const std::string& prefix)
 {
-  const std::string prefix = where.empty() ? "" : where + ": ";
-  const auto        it     = index_.find(name);
+  const auto it = index_.find(name);
   if (it == index_.end())
   {
     std::vector<std::string> names;
@@ -80,50 +83,94 @@ void ParameterSet::set(const std::string& name, const std::string& value, const 
     throw InputError(prefix + "unknown key '" + name + "' in " + title_ + " (valid keys: " +
                      join(names) + ")");
   }
-  Entry& e = entries_[it->second];
+  return entries_[it->second];
+}
+
+void ParameterSet::set_text(const std::string& name, const std::string& v, const std::string& where)
+{
+  const std::string prefix = where.empty() ? "" : where + ": ";
+  Entry&            e      = entry(name, prefix);
+  if (e.kind != Kind::text)
+    throw InputError(prefix + "key '" + name + "': value '" + v +
+                     "' is text, a number is expected (valid range " + e.range.str() +
+                     (e.unit == "-" ? "" : " " + e.unit) + ")");
+  bool ok = e.choices.empty();
+  for (const auto& c : e.choices)
+    ok = ok || c == v;
+  if (!ok)
+    throw InputError(prefix + "key '" + name + "': value '" + v + "' is not one of: " +
+                     join(e.choices));
+  e.text        = v;
+  e.set_by_file = true;
+}
+
+void ParameterSet::set_number(const std::string& name,
+                              double             v,
+                              const std::string& shown,
+                              const std::string& where)
+{
+  const std::string prefix = where.empty() ? "" : where + ": ";
+  Entry&            e      = entry(name, prefix);
+  if (e.kind == Kind::text)
+    throw InputError(prefix + "key '" + name + "': value " + shown +
+                     " is a number, text is expected (one of: " + join(e.choices) + ")");
+  const std::string unit = e.unit == "-" ? "" : " " + e.unit;
+  if (!std::isfinite(v))
+    throw InputError(prefix + "key '" + name + "': value '" + shown +
+                     "' is not a finite number (valid range " + e.range.str() + unit + ")");
+  if (e.kind == Kind::integer && v != std::floor(v))
+    throw InputError(prefix + "key '" + name + "': value '" + shown +
+                     "' is not a whole number (valid range " + e.range.str() + ")");
+  if (!e.range.contains(v))
+    throw InputError(prefix + "key '" + name + "': value " + shown +
+                     " is out of range (valid range " + e.range.str() + unit + ")");
+  e.number      = v;
+  e.set_by_file = true;
+}
+
+void ParameterSet::set(const std::string& name, const std::string& value, const std::string& where)
+{
+  const std::string prefix = where.empty() ? "" : where + ": ";
+  const Entry&      e      = entry(name, prefix);
   if (e.kind == Kind::text)
   {
     std::string v = value;
     if (v.size() >= 2 && v.front() == '"' && v.back() == '"')
       v = v.substr(1, v.size() - 2);
-    bool ok = e.choices.empty();
-    for (const auto& c : e.choices)
-      ok = ok || c == v;
-    if (!ok)
-      throw InputError(prefix + "key '" + name + "': value '" + v + "' is not one of: " +
-                       join(e.choices));
-    e.text = v;
+    set_text(name, v, where);
+    return;
   }
-  else
+  const auto v = parse_finite_double(value);
+  if (!v)
   {
-    const auto v = parse_finite_double(value);
     const std::string unit = e.unit == "-" ? "" : " " + e.unit;
-    if (!v)
-      throw InputError(prefix + "key '" + name + "': value '" + value +
-                       "' is not a finite number (valid range " + e.range.str() + unit + ")");
-    if (e.kind == Kind::integer && *v != std::floor(*v))
-      throw InputError(prefix + "key '" + name + "': value '" + value +
-                       "' is not a whole number (valid range " + e.range.str() + ")");
-    if (!e.range.contains(*v))
-      throw InputError(prefix + "key '" + name + "': value " + value +
-                       " is out of range (valid range " + e.range.str() + unit + ")");
-    e.number = *v;
+    throw InputError(prefix + "key '" + name + "': value '" + value +
+                     "' is not a finite number (valid range " + e.range.str() + unit + ")");
   }
-  e.set_by_file = true;
+  set_number(name, *v, value, where);
 }
 
-void ParameterSet::parse_text(const std::string& text, const std::string& path)
+namespace
 {
-  std::istringstream in(text);
-  std::string        raw, section;
-  int                lineno = 0;
+struct FlatLine
+{
+  std::string key, value, where;
+};
+
+/// The flat subset's syntax: `[section]` headers, `key = value` lines, `#` comments outside
+/// double quotes. Returns the lines, or the first syntax error's message.
+std::vector<FlatLine> read_flat(const std::string& text, const std::string& path, std::string& error)
+{
+  std::vector<FlatLine> out;
+  std::istringstream    in(text);
+  std::string           raw, section;
+  int                   lineno = 0;
   while (std::getline(in, raw))
   {
     ++lineno;
     const std::string where = path + ":" + std::to_string(lineno);
     std::string       line  = raw;
-    // Strip a comment that is not inside a quoted string.
-    bool in_quote = false;
+    bool              in_quote = false;
     for (std::size_t i = 0; i < line.size(); ++i)
     {
       if (line[i] == '"')
@@ -140,19 +187,141 @@ void ParameterSet::parse_text(const std::string& text, const std::string& path)
     if (line.front() == '[')
     {
       if (line.back() != ']' || line.size() < 3)
-        throw InputError(where + ": malformed section header '" + line + "'");
+      {
+        error = where + ": malformed section header '" + line + "'";
+        return {};
+      }
       section = trim(line.substr(1, line.size() - 2));
       continue;
     }
     const auto eq = line.find('=');
     if (eq == std::string::npos)
-      throw InputError(where + ": expected 'key = value', found '" + line + "'");
+    {
+      error = where + ": expected 'key = value', found '" + line + "'";
+      return {};
+    }
     const std::string key = trim(line.substr(0, eq));
-    const std::string val = trim(line.substr(eq + 1));
     if (key.empty())
-      throw InputError(where + ": empty key before '='");
-    set(section.empty() ? key : section + "." + key, val, where);
+    {
+      error = where + ": empty key before '='";
+      return {};
+    }
+    out.push_back({section.empty() ? key : section + "." + key, trim(line.substr(eq + 1)), where});
   }
+  return out;
+}
+
+/// The text of a value in the file (its source region), for the messages: `1_000` stays `1_000`.
+std::string source_text(const std::vector<std::string>& lines, const toml::source_region& r)
+{
+  if (r.begin.line == 0 || r.begin.line != r.end.line || r.begin.line > lines.size())
+    return "";
+  const std::string& l = lines[r.begin.line - 1];
+  const std::size_t  a = r.begin.column - 1, b = r.end.column - 1;
+  return a < b && b <= l.size() ? l.substr(a, b - a) : "";
+}
+} // namespace
+
+void ParameterSet::parse_flat(const std::string& text, const std::string& path)
+{
+  std::string error;
+  const auto  lines = read_flat(text, path, error);
+  if (!error.empty())
+    throw InputError(error);
+  for (const auto& l : lines)
+    set(l.key, l.value, l.where);
+}
+
+void ParameterSet::parse_toml(const std::string& text, const std::string& path)
+{
+  toml::table table;
+  try
+  {
+    table = toml::parse(text, path);
+  }
+  catch (const toml::parse_error& e)
+  {
+    throw InputError(path + ":" + std::to_string(e.source().begin.line) + ":" +
+                     std::to_string(e.source().begin.column) + ": not TOML: " +
+                     std::string(e.description()));
+  }
+  std::vector<std::string> lines;
+  {
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);)
+      lines.push_back(l);
+  }
+  // Tables (sections, dotted keys, inline tables) give the dotted names; leaves the values.
+  std::function<void(const toml::table&, const std::string&)> walk =
+      [&](const toml::table& t, const std::string& prefix)
+  {
+    for (const auto& [k, node] : t)
+    {
+      const std::string name  = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+      const std::string where = path + ":" + std::to_string(node.source().begin.line);
+      std::string       shown = source_text(lines, node.source());
+      if (const auto* sub = node.as_table())
+        walk(*sub, name);
+      else if (const auto* s = node.as_string())
+        set_text(name, s->get(), where);
+      else if (const auto* b = node.as_boolean())
+      {
+        // yes/no keys take true/false; others take the word.
+        const Entry& e   = entry(name, where + ": ");
+        const bool   yes = std::find(e.choices.begin(), e.choices.end(), "yes") != e.choices.end();
+        set_text(name, b->get() ? (yes ? "yes" : "true") : (yes ? "no" : "false"), where);
+      }
+      else if (const auto* i = node.as_integer())
+        set_number(name, static_cast<double>(i->get()), shown.empty() ? std::to_string(i->get()) : shown, where);
+      else if (const auto* f = node.as_floating_point())
+        set_number(name, f->get(), shown.empty() ? format_number(f->get()) : shown, where);
+      else
+      {
+        entry(name, where + ": "); // an unknown key is named first
+        throw InputError(where + ": key '" + name + "': value " + (shown.empty() ? "" : shown + " ") +
+                         "is " + (node.is_array() ? "an array" : "a date or time") +
+                         "; each key holds one number or text");
+      }
+    }
+  };
+  walk(table, "");
+}
+
+// TOML first; a file that is not TOML but is the flat subset (bare words as text) reads as the
+// subset, as before; a file that is neither gets both parsers' first complaint.
+void ParameterSet::parse_text(const std::string& text, const std::string& path)
+{
+  bool is_toml = true;
+  try
+  {
+    (void)toml::parse(text, path);
+  }
+  catch (const toml::parse_error&)
+  {
+    is_toml = false;
+  }
+  if (is_toml)
+  {
+    parse_toml(text, path);
+    return;
+  }
+  std::string error;
+  read_flat(text, path, error);
+  if (error.empty())
+  {
+    parse_flat(text, path);
+    return;
+  }
+  std::string toml_error;
+  try
+  {
+    parse_toml(text, path);
+  }
+  catch (const InputError& e)
+  {
+    toml_error = e.what();
+  }
+  throw InputError(error + " (as TOML: " + toml_error + ")");
 }
 
 void ParameterSet::parse_file(const std::string& path)

@@ -2,7 +2,10 @@
 // failure; a run stopped and resumed from a checkpoint equals the uninterrupted run (no AE
 // event lost); bad scene files give clear errors and no results.
 #include "ccnbd/core/error.hpp"
+#include "ccnbd/dem/calibrated_material.hpp"
+#include "ccnbd/dem/material.hpp"
 #include "ccnbd/dem/run.hpp"
+#include "ccnbd/dem/scene.hpp"
 
 #include <gtest/gtest.h>
 
@@ -324,4 +327,52 @@ TEST(DemScene, EveryShippedSceneReads)
       ++count;
     }
   EXPECT_GT(count, 10);
+}
+
+// Every scene and material file in data/ is TOML (toml++ reads it strictly) and reads to the
+// same parameters by TOML, by the flat subset of earlier versions, and by the flat subset with
+// its quotes taken off (the bare-word files of earlier versions: `shape = ccnbd`).
+TEST(DemScene, EveryDataFileReadsTheSameAsTomlAsTheFlatSubsetAndWithBareWords)
+{
+  int count = 0;
+  for (const std::string dir : {"/data/scenes", "/data/materials"})
+    for (const auto& e : fs::directory_iterator(CCNBD_SOURCE_DIR + dir))
+    {
+      if (e.path().extension() != ".toml")
+        continue;
+      std::ifstream     in(e.path());
+      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      std::string       bare; // the same with every double quote removed
+      for (char c : text)
+        if (c != '"')
+          bare += c;
+      const std::string where = e.path().string();
+      if (text.find("[calibration]") != std::string::npos)
+      {
+        // A calibrated material: its own reader, on the file and on the bare-word copy.
+        const fs::path copy = fresh_dir("bare_material") / e.path().filename();
+        fs::create_directories(copy.parent_path());
+        std::ofstream(copy.string()) << bare;
+        const CalibratedMaterial m = read_calibrated_material(where);
+        const CalibratedMaterial n = read_calibrated_material(copy.string());
+        EXPECT_EQ(m.values, n.values) << where;
+        EXPECT_EQ(m.strength_scene, n.strength_scene) << where;
+        EXPECT_EQ(m.strength_identity, n.strength_identity) << where;
+        EXPECT_EQ(m.modulus_identity, n.modulus_identity) << where;
+        EXPECT_EQ(m.command, n.command) << where;
+        EXPECT_EQ(m.target_peak_force, n.target_peak_force) << where;
+        EXPECT_FALSE(m.values.empty()) << where;
+        ++count;
+        continue;
+      }
+      auto              a = dir == "/data/scenes" ? scene_parameters() : material_parameters();
+      auto              b = a, c = a;
+      ASSERT_NO_THROW(a.parse_toml(text, where)) << where;
+      ASSERT_NO_THROW(b.parse_flat(text, where)) << where;
+      ASSERT_NO_THROW(c.parse_flat(bare, where)) << where;
+      EXPECT_EQ(a.to_string(), b.to_string()) << where;
+      EXPECT_EQ(a.to_string(), c.to_string()) << where;
+      ++count;
+    }
+  EXPECT_GT(count, 20);
 }

@@ -52,8 +52,16 @@ public:
                     const std::string&              doc);
 
   /// Reads overrides from a file. Throws InputError naming file, line, key, value and range.
+  /// The file is TOML (toml++: quoted or literal strings, integers and floats with `_`,
+  /// booleans, dotted keys, sections, inline tables; arrays are refused, each entry holds one
+  /// value), or the flat subset of earlier versions, whose text values may be bare words
+  /// (`shape = ccnbd`): a file that TOML does not accept but the subset does is read as the
+  /// subset, to the same values as before.
   void parse_file(const std::string& path);
   void parse_text(const std::string& text, const std::string& path);
+  /// The same, each syntax alone (tests; parse_text tries TOML first).
+  void parse_toml(const std::string& text, const std::string& path);
+  void parse_flat(const std::string& text, const std::string& path);
   /// Sets one value from text ("section.key", "value"), validated as in a file.
   void set(const std::string& name, const std::string& value, const std::string& where = "");
 
@@ -68,6 +76,10 @@ public:
 
 private:
   const Entry& find(const std::string& name, Kind kind) const;
+  Entry&       entry(const std::string& name, const std::string& prefix);
+  /// A number from a file; `shown` is its text in the file, for the messages.
+  void set_number(const std::string& name, double v, const std::string& shown, const std::string& where);
+  void set_text(const std::string& name, const std::string& v, const std::string& where);
   std::vector<Entry>                 entries_;
   std::map<std::string, std::size_t> index_;
   std::string                        title_;
