@@ -9,6 +9,8 @@
 #include "ccnbd/dem/scene.hpp"
 #include "ccnbd/dem/simulation.hpp"
 
+#include "scene_variants.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -24,26 +26,11 @@ namespace fs = std::filesystem;
 
 namespace
 {
-const std::string tiny = CCNBD_SOURCE_DIR "/data/scenes/brazilian-tiny.toml";
+const std::string tiny = test_scenes::tiny_scene;
 
-// The tiny Brazilian scene without its [platen] and [run] sections, plus `extra`.
 std::string tiny_variant(const std::string& name, const std::string& extra)
 {
-  const fs::path d = fs::temp_directory_path() / ("ccnbd_test_dem_accel_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  std::ifstream in(tiny);
-  std::string   out, line, section;
-  while (std::getline(in, line))
-  {
-    if (!line.empty() && line[0] == '[')
-      section = line;
-    if (section != "[platen]" && section != "[run]")
-      out += line + "\n";
-  }
-  out += "\n" + extra + "\n";
-  std::ofstream((d / "scene.toml").string()) << out;
-  return (d / "scene.toml").string();
+  return test_scenes::tiny_variant("accel_" + name, extra);
 }
 
 const std::string servo_platen = "[platen]\nstep_displacement = 2e-8\nramp_steps = 200\n"
@@ -306,22 +293,25 @@ TEST(DemAccelerations, LocalInstabilityIsStoppedWithTheBookThatWentNegative)
 // A peak at the first breaks is flagged: with 8x the set speed until the first break and twice
 // the speed after it, the level-1 disc of seed 9 breaks its first bonds in the overshoot of the
 // fast elastic loading, the force relaxes by 5 % and the run stops there (measured: 10 AE
-// events, against 162 unaccelerated). The unaccelerated run of that seed is not flagged.
+// events, against 162 unaccelerated). With 4x instead of 8x the same seed is not flagged.
 TEST(DemAccelerations, PeakAtTheFirstBreaksIsFlagged)
 {
   // The study's scene (scripts/dem-acceleration-study.py, variant fast2e8, seed 9): the set
   // speed 2 x 0.077 m/s at the time step of safety factor 1.3 and density quantile 0.1, the ramp
   // and the sampling of the same seconds as the scene's.
-  const std::string scene =
-      level1_variant("falsepeak",
-                     {{"seed", "9"},
-                      {"safety_factor", "1.3"},
-                      {"step_displacement", "1.06247e-07"},
-                      {"ramp_steps", "235"},
-                      {"stop_force_fraction", "0.95"},
-                      {"sample_interval", "9"}},
-                     {{"[time]", "density_scaling_quantile = 0.1\n"},
-                      {"[platen]", "elastic_speed_factor = 8\n"}});
+  auto seed9 = [](const std::string& name, const std::string& elastic)
+  {
+    return level1_variant(name,
+                          {{"seed", "9"},
+                           {"safety_factor", "1.3"},
+                           {"step_displacement", "1.06247e-07"},
+                           {"ramp_steps", "235"},
+                           {"stop_force_fraction", "0.95"},
+                           {"sample_interval", "9"}},
+                          {{"[time]", "density_scaling_quantile = 0.1\n"},
+                           {"[platen]", "elastic_speed_factor = " + elastic + "\n"}});
+  };
+  const std::string scene = seed9("falsepeak", "8");
   RunOptions o;
   o.out_dir   = (fs::path(scene).parent_path() / "out").string();
   o.max_steps = 3000;
@@ -331,15 +321,7 @@ TEST(DemAccelerations, PeakAtTheFirstBreaksIsFlagged)
                                                     << j["platen"]["force_at_first_break_N"];
   // With 4x (variant fast2) the same seed runs to a fracture peak (5088 N, first break at
   // 0.55 of it, 166 AE events): not flagged.
-  const std::string ok = level1_variant("truepeak",
-                                        {{"seed", "9"},
-                                         {"safety_factor", "1.3"},
-                                         {"step_displacement", "1.06247e-07"},
-                                         {"ramp_steps", "235"},
-                                         {"stop_force_fraction", "0.95"},
-                                         {"sample_interval", "9"}},
-                                        {{"[time]", "density_scaling_quantile = 0.1\n"},
-                                         {"[platen]", "elastic_speed_factor = 4\n"}});
+  const std::string ok = seed9("truepeak", "4");
   o.out_dir     = (fs::path(ok).parent_path() / "out").string();
   o.max_steps   = 20000;
   const auto k  = run_scene(ok, o).summary;

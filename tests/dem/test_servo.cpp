@@ -4,6 +4,8 @@
 #include "ccnbd/dem/run.hpp"
 #include "ccnbd/dem/simulation.hpp"
 
+#include "scene_variants.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,28 +19,11 @@ namespace fs = std::filesystem;
 
 namespace
 {
-const std::string tiny = CCNBD_SOURCE_DIR "/data/scenes/brazilian-tiny.toml";
 
-// The tiny Brazilian scene with `extra` lines appended, no snapshots, written to a fresh folder.
+// The tiny Brazilian scene with `extra` for its [platen] and [run] sections.
 std::string tiny_variant(const std::string& name, const std::string& extra)
 {
-  const fs::path d = fs::temp_directory_path() / ("ccnbd_test_dem_servo_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  std::ifstream in(tiny);
-  std::string   text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  // The scene's own [platen] and [run] sections are left out: `extra` gives them.
-  std::string out, line, section;
-  for (std::istringstream is(text); std::getline(is, line);)
-  {
-    if (!line.empty() && line[0] == '[')
-      section = line;
-    if (section != "[platen]" && section != "[run]")
-      out += line + "\n";
-  }
-  out += "\n" + extra + "\n";
-  std::ofstream((d / "scene.toml").string()) << out;
-  return (d / "scene.toml").string();
+  return test_scenes::tiny_variant("servo_" + name, extra);
 }
 
 RunResult run(const std::string& scene, const std::string& out, int threads = 1, long steps = -1)
