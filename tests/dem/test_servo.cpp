@@ -19,7 +19,6 @@ namespace fs = std::filesystem;
 
 namespace
 {
-
 // The tiny Brazilian scene with `extra` for its [platen] and [run] sections.
 std::string tiny_variant(const std::string& name, const std::string& extra)
 {
