@@ -241,10 +241,19 @@ void check_material_fits_scene(const CalibratedMaterial& m, const std::string& s
   std::map<std::string, std::string>         theirs(id.begin(), id.end());
   std::string                                diff;
   int                                        n = 0;
+  // A key the material's file does not name was added to the scenes after the calibration: the
+  // scene matches where it leaves that key at its default (the calibrated runs had it so).
+  std::map<std::string, std::string> defaults;
+  const ParameterSet                 declared = scene_parameters();
+  for (const auto& e : declared.entries())
+    defaults[e.name] = e.kind == ParameterSet::Kind::text ? e.text : num(e.number);
   for (const auto& [k, v] : theirs)
   {
-    const auto it = mine.find(k);
-    const std::string w = it == mine.end() ? "(not in the file)" : it->second;
+    const auto        it = mine.find(k);
+    const bool        absent = it == mine.end();
+    const std::string w      = absent ? "(not in the file)" : it->second;
+    if (absent && defaults.count(k) && defaults.at(k) == v)
+      continue;
     if (w != v)
       diff += std::string(n++ ? "; " : "") + k + " = " + v + " in the scene, " + w +
               " in the material's";

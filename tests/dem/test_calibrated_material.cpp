@@ -173,3 +173,40 @@ TEST(DemCalibratedMaterial, BadFilesNameTheKey)
   }
   fs::remove_all(dir);
 }
+
+// The shipped calibrated material predates the scene keys platen.elastic_speed_factor,
+// platen.set_speed and time.density_scaling_quantile (its identity does not name them): its own
+// scene, which leaves them at their defaults, still takes it (the report's main job); a copy of
+// that scene with one of them set is refused, naming the key.
+TEST(DemCalibratedMaterial, KeysAddedAfterTheCalibrationMatchAtTheirDefaults)
+{
+  const std::string material = CCNBD_SOURCE_DIR "/data/materials/dazhou-sandstone-calibrated-c8-coarse-jaws.toml";
+  const std::string scene    = CCNBD_SOURCE_DIR "/data/scenes/ccnbd-c8-coarse-jaws.toml";
+  const auto        m        = read_calibrated_material(material);
+  ASSERT_EQ(std::count_if(m.strength_identity.begin(),
+                          m.strength_identity.end(),
+                          [](const auto& kv) { return kv.first == "time.density_scaling_quantile"; }),
+            0);
+  EXPECT_NO_THROW(check_material_fits_scene(m, scene));
+  const std::string dir = scratch("added_keys"), scaled = dir + "/scaled.toml";
+  std::string text = read_text_file(scene, "scene");
+  const auto  at   = text.find("[time]\n");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + 7, "density_scaling_quantile = 0.1\n");
+  write_file_atomic(scaled, text);
+  try
+  {
+    check_material_fits_scene(m, scaled);
+    FAIL() << "a density-scaled scene took the material";
+  }
+  catch (const InputError& e)
+  {
+    const std::string w = e.what();
+    EXPECT_NE(w.find("1 parameter differs: time.density_scaling_quantile = 0.1 in the scene, (not "
+                     "in the file) in the material's"),
+              std::string::npos)
+        << w;
+  }
+  fs::remove_all(dir);
+}
+
