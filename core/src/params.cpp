@@ -234,6 +234,15 @@ void ParameterSet::parse_flat(const std::string& text, const std::string& path)
 
 void ParameterSet::parse_toml(const std::string& text, const std::string& path)
 {
+  std::string syntax_error;
+  if (!apply_toml(text, path, syntax_error))
+    throw InputError(syntax_error);
+}
+
+// Applies a TOML file; returns false, with the message in `syntax_error`, where it is not TOML
+// (semantic errors throw as set() does).
+bool ParameterSet::apply_toml(const std::string& text, const std::string& path, std::string& syntax_error)
+{
   toml::table table;
   try
   {
@@ -241,9 +250,10 @@ void ParameterSet::parse_toml(const std::string& text, const std::string& path)
   }
   catch (const toml::parse_error& e)
   {
-    throw InputError(path + ":" + std::to_string(e.source().begin.line) + ":" +
-                     std::to_string(e.source().begin.column) + ": not TOML: " +
-                     std::string(e.description()));
+    syntax_error = path + ":" + std::to_string(e.source().begin.line) + ":" +
+                   std::to_string(e.source().begin.column) + ": not TOML: " +
+                   std::string(e.description());
+    return false;
   }
   std::vector<std::string> lines;
   {
@@ -285,43 +295,23 @@ void ParameterSet::parse_toml(const std::string& text, const std::string& path)
     }
   };
   walk(table, "");
+  return true;
 }
 
 // TOML first; a file that is not TOML but is the flat subset (bare words as text) reads as the
-// subset, as before; a file that is neither gets both parsers' first complaint.
+// subset, as before; a file that is neither gets both parsers' first complaint. Each syntax is
+// read once.
 void ParameterSet::parse_text(const std::string& text, const std::string& path)
 {
-  bool is_toml = true;
-  try
-  {
-    (void)toml::parse(text, path);
-  }
-  catch (const toml::parse_error&)
-  {
-    is_toml = false;
-  }
-  if (is_toml)
-  {
-    parse_toml(text, path);
-    return;
-  }
-  std::string error;
-  read_flat(text, path, error);
-  if (error.empty())
-  {
-    parse_flat(text, path);
-    return;
-  }
   std::string toml_error;
-  try
-  {
-    parse_toml(text, path);
-  }
-  catch (const InputError& e)
-  {
-    toml_error = e.what();
-  }
-  throw InputError(error + " (as TOML: " + toml_error + ")");
+  if (apply_toml(text, path, toml_error))
+    return;
+  std::string flat_error;
+  const auto  lines = read_flat(text, path, flat_error);
+  if (!flat_error.empty())
+    throw InputError(flat_error + " (as TOML: " + toml_error + ")");
+  for (const auto& l : lines)
+    set(l.key, l.value, l.where);
 }
 
 void ParameterSet::parse_file(const std::string& path)

@@ -89,6 +89,15 @@ const std::vector<std::string>& calibrated_keys()
   return k;
 }
 
+namespace
+{
+// A parameter's value as a scene identity records it.
+std::string identity_value(const ParameterSet::Entry& e)
+{
+  return e.kind == ParameterSet::Kind::text ? e.text : num(e.number);
+}
+} // namespace
+
 std::vector<std::pair<std::string, std::string>> scene_identity(const std::string& scene_path)
 {
   ParameterSet p = scene_parameters();
@@ -100,7 +109,7 @@ std::vector<std::pair<std::string, std::string>> scene_identity(const std::strin
     if (e.name == "scene.specimen" || e.name == "scene.specimens" || e.name == "scene.seed" ||
         e.name.rfind("run.", 0) == 0 || std::find(ck.begin(), ck.end(), e.name) != ck.end())
       continue;
-    id.emplace_back(e.name, e.kind == ParameterSet::Kind::text ? e.text : num(e.number));
+    id.emplace_back(e.name, identity_value(e));
   }
   std::sort(id.begin(), id.end());
   return id;
@@ -246,7 +255,7 @@ void check_material_fits_scene(const CalibratedMaterial& m, const std::string& s
   std::map<std::string, std::string> defaults;
   const ParameterSet                 declared = scene_parameters();
   for (const auto& e : declared.entries())
-    defaults[e.name] = e.kind == ParameterSet::Kind::text ? e.text : num(e.number);
+    defaults[e.name] = identity_value(e);
   for (const auto& [k, v] : theirs)
   {
     const auto        it = mine.find(k);

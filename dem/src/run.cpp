@@ -625,7 +625,7 @@ RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
                  {"step_displacement_m", sp.platens.step_displacement},
                  {"elastic_speed_factor", p.real("platen.elastic_speed_factor")},
                  {"step_at_first_break", events.empty() ? -1L : events.front().step},
-                 {"force_at_first_break_N", events.empty() ? 0.0 : events.front().force},
+                 {"force_at_first_break_N", first_break_force},
                  {"mean_speed_m_per_s",
                   sim.time() > 0 ? 0.5 * sim.platen_displacement() / sim.time() : 0.0},
                  {"mean_speed_to_peak_m_per_s",

@@ -77,6 +77,7 @@ public:
 private:
   const Entry& find(const std::string& name, Kind kind) const;
   Entry&       entry(const std::string& name, const std::string& prefix);
+  bool         apply_toml(const std::string& text, const std::string& path, std::string& syntax_error);
   /// A number from a file; `shown` is its text in the file, for the messages.
   void set_number(const std::string& name, double v, const std::string& shown, const std::string& where);
   void set_text(const std::string& name, const std::string& v, const std::string& where);
