@@ -6,6 +6,11 @@ target_link_libraries(dem_run PRIVATE ccnbd_dem)
 # gmethod_run: `ccnbd gmethod DIR --E --nu` with the default options, without the FEM build.
 add_executable(gmethod_run gmethod_run.cpp)
 target_link_libraries(gmethod_run PRIVATE ccnbd_compare ccnbd_dem)
+# fem_solver_bench: one ElasticModel solve with ML or GAMG, timed by phase
+# (scripts/fem-solver-bench.sh, docs/fem-ystar.md "Solver backends").
+add_executable(fem_solver_bench fem_solver_bench.cpp)
+target_link_libraries(fem_solver_bench PRIVATE ccnbd_fem)
+ccnbd_use_dealii(fem_solver_bench)
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)
   message(STATUS "Google Benchmark not found: bench/ skipped (apt-get install libbenchmark-dev)")

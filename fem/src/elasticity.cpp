@@ -1,5 +1,5 @@
 // Linear elasticity on gmsh tets: deal.II 9.4 (FE_SimplexP, MappingFE, QGaussSimplex) with
-// Trilinos ML + CG; see elasticity.hpp and ../shared/notes/fem-methods.md sections 3 and 5.
+// CG with Trilinos ML or PETSc GAMG; see elasticity.hpp and ../shared/notes/fem-methods.md sections 3 and 5.
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/output.hpp"
 #include "ccnbd/meshes/mesh_contract.hpp"
@@ -12,6 +12,8 @@
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/petsc_sparse_matrix.h>
+#include <deal.II/lac/petsc_vector.h>
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/numerics/data_out.h>
@@ -27,6 +29,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <sys/resource.h>
 #include <stdexcept>
 
 namespace ccnbd::fem
@@ -177,20 +180,26 @@ void ElasticModel::add_point_constraint(const PointConstraint& c)
   impl_->pins.push_back(c);
 }
 
-// Isotropic Hooke's law sigma = lambda tr(eps) I + 2 mu eps; weak form a(u, v) = (sigma(u), eps(v))
-// = (t, v)_load_patch, assembled on P2 tets (deal.II step-8/step-17 pattern).
-const SolveStats& ElasticModel::solve(const Material& m, const Load& load, const SolverOptions& opt)
+namespace
 {
-  Impl& d = *impl_;
-  if (!(m.E > 0) || !(m.nu > -1 && m.nu < 0.5))
-    throw InputError("fem: material E = " + std::to_string(m.E) +
-                     " Pa, nu = " + std::to_string(m.nu) + " (valid: E > 0, -1 < nu < 0.5)");
-  auto       t0  = std::chrono::steady_clock::now();
+bool has_boundary(const ElasticModel::Impl& d, int id)
+{
   const auto ids = d.tria.get_boundary_ids();
-  const auto has = [&](int id) { return std::find(ids.begin(), ids.end(), id) != ids.end(); };
-  if (!has(tag::load_patch))
-    throw std::runtime_error("fem: the mesh has no load_patch faces (physical tag 2)");
+  return std::find(ids.begin(), ids.end(), id) != ids.end();
+}
 
+/// Quadrature at the support points of every DoF of a cell: their coordinates.
+FEValues<3> support_point_values(const ElasticModel::Impl& d)
+{
+  return FEValues<3>(
+      d.mapping, d.fe, Quadrature<3>(d.fe.get_unit_support_points()), update_quadrature_points);
+}
+
+// Step 1 (deal.II step-8 setup_system): DoFs, the Dirichlet conditions of the reduced model
+// (ligament u_y = 0, symmetry_z u_z = 0, symmetry_x u_x = 0), the pins, and the sparsity pattern
+// of the constrained matrix.
+DynamicSparsityPattern setup_system(ElasticModel::Impl& d)
+{
   d.dof.reinit(d.tria);
   d.dof.distribute_dofs(d.fe);
   d.owned = d.dof.locally_owned_dofs();
@@ -200,7 +209,7 @@ const SolveStats& ElasticModel::solve(const Material& m, const Load& load, const
   const std::pair<int, int> dirichlet[] = {
       {tag::ligament, 1}, {tag::symmetry_z, 2}, {tag::symmetry_x, 0}};
   for (const auto& [bid, comp] : dirichlet)
-    if (has(bid))
+    if (has_boundary(d, bid))
       VectorTools::interpolate_boundary_values(
           d.mapping,
           d.dof,
@@ -210,9 +219,8 @@ const SolveStats& ElasticModel::solve(const Material& m, const Load& load, const
           d.fe.component_mask(FEValuesExtractors::Scalar(comp)));
 
   // support points of every cell (all cells exist on every rank of a shared triangulation)
-  FEValues<3> fsp(
-      d.mapping, d.fe, Quadrature<3>(d.fe.get_unit_support_points()), update_quadrature_points);
-  const unsigned int                   nd = d.fe.n_dofs_per_cell();
+  FEValues<3>                          fsp = support_point_values(d);
+  const unsigned int                   nd  = d.fe.n_dofs_per_cell();
   std::vector<types::global_dof_index> dofs(nd);
   for (const auto& pin : d.pins)
   {
@@ -239,16 +247,78 @@ const SolveStats& ElasticModel::solve(const Material& m, const Load& load, const
   DynamicSparsityPattern dsp(d.relevant);
   DoFTools::make_sparsity_pattern(d.dof, dsp, d.constraints, false);
   SparsityTools::distribute_sparsity_pattern(dsp, d.owned, d.comm, d.relevant);
-  d.matrix.reinit(d.owned, d.owned, dsp, d.comm);
-  d.rhs.reinit(d.owned, d.comm);
-  d.solution.reinit(d.owned, d.comm);
-  stats_.n_dofs  = d.dof.n_dofs();
-  stats_.t_setup = seconds_since(t0);
+  return dsp;
+}
 
-  // ---- assembly
-  t0                                      = std::chrono::steady_clock::now();
-  const double                     lambda = m.E * m.nu / ((1 + m.nu) * (1 - 2 * m.nu));
-  const double                     mu     = m.E / (2 * (1 + m.nu));
+/// The traction on load_patch: a uniform pressure, or the Hertz strip p0 sqrt(1 - (y/b)^2)
+/// scaled so that its x-resultant is the requested force.
+struct LoadShape
+{
+  Load   load;
+  double scale   = 1.0; ///< p0 of the Hertz strip [Pa]
+  double applied = 0;   ///< sum of |F_x| (Hertz) or |F_y| (uniform) [N]
+
+  double profile(const Point<3>& x) const
+  {
+    if (load.profile == Load::Profile::uniform)
+      return load.pressure;
+    const double s = 1.0 - (x[1] / load.half_width) * (x[1] / load.half_width);
+    return s > 0 ? std::sqrt(s) : 0.0;
+  }
+};
+
+// The resultant of the unit profile over the load patch, which scales the Hertz pressure.
+LoadShape load_shape(const ElasticModel::Impl& d, const Load& load)
+{
+  LoadShape ls{load};
+  if (load.profile == Load::Profile::hertz && !(load.half_width > 0 && load.force > 0))
+    throw InputError("fem: Hertz load needs force > 0 and half_width > 0");
+  const QGaussSimplex<2> fquad(d.degree + 1);
+  FEFaceValues<3>        ffv(d.mapping,
+                      d.fe,
+                      fquad,
+                      update_values | update_quadrature_points | update_normal_vectors |
+                          update_JxW_values);
+  double fx = 0, fy = 0;
+  for (const auto& cell : d.dof.active_cell_iterators())
+    if (cell->is_locally_owned())
+      for (const auto f : cell->face_indices())
+        if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == tag::load_patch)
+        {
+          ffv.reinit(cell, f);
+          for (unsigned int q = 0; q < fquad.size(); ++q)
+          {
+            const double p = ls.profile(ffv.quadrature_point(q));
+            fx += p * std::abs(ffv.normal_vector(q)[0]) * ffv.JxW(q);
+            fy += p * std::abs(ffv.normal_vector(q)[1]) * ffv.JxW(q);
+          }
+        }
+  fx = Utilities::MPI::sum(fx, d.comm);
+  fy = Utilities::MPI::sum(fy, d.comm);
+  if (load.profile == Load::Profile::hertz)
+  {
+    if (std::abs(fx) <= 0)
+      throw std::runtime_error("fem: the Hertz strip misses the load patch (b too small?)");
+    ls.scale   = load.force / std::abs(fx);
+    ls.applied = load.force;
+  }
+  else
+    ls.applied = std::abs(fy);
+  return ls;
+}
+
+// Step 2 (step-8 assemble_system): isotropic Hooke's law sigma = lambda tr(eps) I + 2 mu eps;
+// weak form a(u, v) = (sigma(u), eps(v)) = (t, v)_load_patch on P1/P2 tets, into either
+// backend's matrix (Trilinos or PETSc: the same cell matrices, the same constraints).
+template <typename MatrixType, typename VectorType>
+void assemble_system(const ElasticModel::Impl& d,
+                     const Material&           m,
+                     const LoadShape&          ls,
+                     MatrixType&               A,
+                     VectorType&               rhs)
+{
+  const double lambda = m.E * m.nu / ((1 + m.nu) * (1 - 2 * m.nu));
+  const double mu     = m.E / (2 * (1 + m.nu));
   // grad(phi_i) . grad(phi_j) on an affine tet has degree 2(p - 1); QGaussSimplex(n) is exact
   // to degree 2n - 1, so n = p integrates the stiffness exactly (P2: 4 points, not 10)
   const QGaussSimplex<3>           quad(d.degree);
@@ -260,44 +330,8 @@ const SolveStats& ElasticModel::solve(const Material& m, const Load& load, const
                       update_values | update_quadrature_points | update_normal_vectors |
                           update_JxW_values);
   const FEValuesExtractors::Vector disp(0);
-  const double                     b = load.half_width;
-  if (load.profile == Load::Profile::hertz && !(b > 0 && load.force > 0))
-    throw InputError("fem: Hertz load needs force > 0 and half_width > 0");
-  const auto profile = [&](const Point<3>& x)
-  {
-    if (load.profile == Load::Profile::uniform)
-      return load.pressure;
-    const double s = 1.0 - (x[1] / b) * (x[1] / b);
-    return s > 0 ? std::sqrt(s) : 0.0;
-  };
-  // resultant of the unit profile, to scale the Hertz pressure to the requested force
-  double fx = 0, fy = 0;
-  for (const auto& cell : d.dof.active_cell_iterators())
-    if (cell->is_locally_owned())
-      for (const auto f : cell->face_indices())
-        if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == tag::load_patch)
-        {
-          ffv.reinit(cell, f);
-          for (unsigned int q = 0; q < fquad.size(); ++q)
-          {
-            const double p = profile(ffv.quadrature_point(q));
-            fx += p * std::abs(ffv.normal_vector(q)[0]) * ffv.JxW(q);
-            fy += p * std::abs(ffv.normal_vector(q)[1]) * ffv.JxW(q);
-          }
-        }
-  fx           = Utilities::MPI::sum(fx, d.comm);
-  fy           = Utilities::MPI::sum(fy, d.comm);
-  double scale = 1.0;
-  if (load.profile == Load::Profile::hertz)
-  {
-    if (std::abs(fx) <= 0)
-      throw std::runtime_error("fem: the Hertz strip misses the load patch (b too small?)");
-    scale          = load.force / std::abs(fx);
-    applied_force_ = load.force;
-  }
-  else
-    applied_force_ = std::abs(fy);
-
+  const unsigned int               nd = d.fe.n_dofs_per_cell();
+  std::vector<types::global_dof_index> dofs(nd);
   FullMatrix<double>                 cell_matrix(nd, nd);
   Vector<double>                     cell_rhs(nd);
   std::vector<SymmetricTensor<2, 3>> eps(nd);
@@ -330,26 +364,32 @@ const SolveStats& ElasticModel::solve(const Material& m, const Load& load, const
         ffv.reinit(cell, f);
         for (unsigned int q = 0; q < fquad.size(); ++q)
         {
-          const Tensor<1, 3> t = -scale * profile(ffv.quadrature_point(q)) * ffv.normal_vector(q);
+          const Tensor<1, 3> t =
+              -ls.scale * ls.profile(ffv.quadrature_point(q)) * ffv.normal_vector(q);
           for (unsigned int i = 0; i < nd; ++i)
             cell_rhs(i) += t * ffv[disp].value(i, q) * ffv.JxW(q);
         }
       }
     cell->get_dof_indices(dofs);
-    d.constraints.distribute_local_to_global(cell_matrix, cell_rhs, dofs, d.matrix, d.rhs);
+    d.constraints.distribute_local_to_global(cell_matrix, cell_rhs, dofs, A, rhs);
   }
-  d.matrix.compress(VectorOperation::add);
-  d.rhs.compress(VectorOperation::add);
-  stats_.t_assemble = seconds_since(t0);
+  A.compress(VectorOperation::add);
+  rhs.compress(VectorOperation::add);
+}
 
-  // ---- AMG with the six rigid-body modes (translations, rotations about the centroid)
-  t0                          = std::chrono::steady_clock::now();
+// The six rigid-body modes (translations, rotations about the centroid) at the owned DoFs,
+// column-major (n_owned x 6): the near null space of both AMG backends.
+std::vector<double> rigid_body_modes(const ElasticModel::Impl& d)
+{
   const std::size_t   n_local = d.owned.n_elements();
   std::vector<double> modes(6 * n_local, 0.0);
   std::vector<bool>   done(n_local, false);
   Point<3>            centre;
   for (const auto& v : d.tria.get_vertices())
     centre += v / double(d.tria.n_vertices());
+  FEValues<3>                          fsp = support_point_values(d);
+  const unsigned int                   nd  = d.fe.n_dofs_per_cell();
+  std::vector<types::global_dof_index> dofs(nd);
   for (const auto& cell : d.dof.active_cell_iterators())
   {
     if (!cell->is_locally_owned())
@@ -375,8 +415,16 @@ const SolveStats& ElasticModel::solve(const Material& m, const Load& load, const
       modes[5 * n_local + k] = ry[c];
     }
   }
-  // node-wise aggregation needs the numbering index % 3 == component for every owned DoF
-  bool interleaved = opt.amg_nodal && d.owned.n_elements() % 3 == 0;
+  return modes;
+}
+
+// Node-wise aggregation (block size 3) needs the numbering index % 3 == component for every
+// owned DoF, on every rank.
+bool node_interleaved(const ElasticModel::Impl& d)
+{
+  bool               interleaved = d.owned.n_elements() % 3 == 0;
+  const unsigned int nd          = d.fe.n_dofs_per_cell();
+  std::vector<types::global_dof_index> dofs(nd);
   for (const auto& cell : d.dof.active_cell_iterators())
   {
     if (!interleaved)
@@ -389,8 +437,17 @@ const SolveStats& ElasticModel::solve(const Material& m, const Load& load, const
           (d.owned.index_within_set(dofs[i]) % 3 != d.fe.system_to_component_index(i).first))
         interleaved = false;
   }
-  interleaved      = Utilities::MPI::min(int(interleaved), d.comm) == 1;
-  stats_.amg_nodal = interleaved;
+  return Utilities::MPI::min(int(interleaved), d.comm) == 1;
+}
+
+// Step 3, backend ml: Trilinos ML (smoothed or plain aggregation) with the rigid-body modes,
+// then deal.II's CG.
+void solve_with_ml(ElasticModel::Impl& d, const SolverOptions& opt, SolveStats& st)
+{
+  auto                      t0    = std::chrono::steady_clock::now();
+  const std::vector<double> modes = rigid_body_modes(d);
+  const bool                nodal = opt.amg_nodal && node_interleaved(d);
+  st.amg_nodal                    = nodal;
   TrilinosWrappers::PreconditionAMG                 amg;
   TrilinosWrappers::PreconditionAMG::AdditionalData data;
   data.elliptic              = true;
@@ -402,32 +459,103 @@ const SolveStats& ElasticModel::solve(const Material& m, const Load& load, const
   data.set_parameters(plist, dcm, d.matrix);
   plist.set("null space: type", "pre-computed");
   plist.set("null space: dimension", 6);
-  plist.set("null space: vectors", modes.data());
-  plist.set("PDE equations", interleaved ? 3 : 1);
+  plist.set("null space: vectors", const_cast<double*>(modes.data()));
+  plist.set("PDE equations", nodal ? 3 : 1);
   plist.set("aggregation: damping factor", opt.amg_damping);
   plist.set("coarse: max size", std::max(opt.amg_coarse_size, 6));
   amg.initialize(d.matrix, plist);
-  stats_.t_precondition = seconds_since(t0);
+  st.t_precondition = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();
   SolverControl control(opt.max_iterations, opt.rel_tol * d.rhs.l2_norm(), false, false);
   SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
-  stats_.converged = true;
+  st.converged = true;
   try
   {
     cg.solve(d.matrix, d.solution, d.rhs, amg);
   }
   catch (const SolverControl::NoConvergence&)
   {
-    stats_.converged = false;
+    st.converged = false;
   }
-  stats_.iterations = control.last_step();
-  stats_.residual   = control.last_value() / std::max(d.rhs.l2_norm(), 1e-300);
+  st.iterations = control.last_step();
+  st.residual   = control.last_value() / std::max(d.rhs.l2_norm(), 1e-300);
+  st.t_solve    = seconds_since(t0);
+}
+
+/// The owned entries of a PETSc vector into the Trilinos vector of the same layout.
+void copy_owned(const PETScWrappers::MPI::Vector& from, TrilinosWrappers::MPI::Vector& to)
+{
+  const auto range = from.local_range();
+  for (auto i = range.first; i < range.second; ++i)
+    to[i] = from[i];
+  to.compress(VectorOperation::insert);
+}
+
+std::size_t peak_rss_kB()
+{
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return std::size_t(u.ru_maxrss);
+}
+} // namespace
+
+// Isotropic linear elasticity, deal.II step-8/step-17: set up, assemble, solve with the chosen
+// backend; the solution and the right-hand side end in the Trilinos vectors that the domain
+// integrals read, whichever backend solved.
+const SolveStats& ElasticModel::solve(const Material& m, const Load& load, const SolverOptions& opt)
+{
+  Impl& d = *impl_;
+  if (!(m.E > 0) || !(m.nu > -1 && m.nu < 0.5))
+    throw InputError("fem: material E = " + std::to_string(m.E) +
+                     " Pa, nu = " + std::to_string(m.nu) + " (valid: E > 0, -1 < nu < 0.5)");
+  if (!has_boundary(d, tag::load_patch))
+    throw std::runtime_error("fem: the mesh has no load_patch faces (physical tag 2)");
+  auto                         t0  = std::chrono::steady_clock::now();
+  const DynamicSparsityPattern dsp = setup_system(d);
+  d.rhs.reinit(d.owned, d.comm);
+  d.solution.reinit(d.owned, d.comm);
+  stats_.n_dofs  = d.dof.n_dofs();
+  stats_.t_setup = seconds_since(t0);
+  const LoadShape ls = load_shape(d, load);
+  applied_force_     = ls.applied;
+
+  if (opt.backend == SolverOptions::Backend::ml)
+  {
+    stats_.solver = "ml";
+    t0            = std::chrono::steady_clock::now();
+    d.matrix.reinit(d.owned, d.owned, dsp, d.comm);
+    assemble_system(d, m, ls, d.matrix, d.rhs);
+    stats_.t_assemble = seconds_since(t0);
+    solve_with_ml(d, opt, stats_);
+  }
+  else
+  {
+    // Step 3, backend gamg: the same system in a PETSc matrix, PETSc's KSPCG + PCGAMG
+    // (elasticity_petsc.cpp); the Trilinos matrix is never allocated.
+    stats_.solver = "gamg";
+    ensure_petsc();
+    t0 = std::chrono::steady_clock::now();
+    PETScWrappers::MPI::SparseMatrix A;
+    PETScWrappers::MPI::Vector       b(d.owned, d.comm), x(d.owned, d.comm);
+    A.reinit(d.owned, d.owned, dsp, d.comm);
+    assemble_system(d, m, ls, A, b);
+    stats_.t_assemble = seconds_since(t0);
+    t0                = std::chrono::steady_clock::now();
+    const std::vector<double> modes = rigid_body_modes(d);
+    stats_.amg_nodal                = opt.amg_nodal && node_interleaved(d);
+    stats_.t_precondition           = seconds_since(t0);
+    solve_with_gamg(A, b, x, modes, stats_.amg_nodal, d.comm, opt, stats_);
+    copy_owned(x, d.solution);
+    copy_owned(b, d.rhs);
+  }
+  t0 = std::chrono::steady_clock::now();
   d.constraints.distribute(d.solution);
   d.ghosted.reinit(d.owned, d.relevant, d.comm);
-  d.ghosted      = d.solution;
-  stats_.t_solve = seconds_since(t0);
-  d.solved       = true;
+  d.ghosted = d.solution;
+  stats_.t_solve += seconds_since(t0);
+  stats_.peak_rss_kB = peak_rss_kB();
+  d.solved           = true;
   return stats_;
 }
 

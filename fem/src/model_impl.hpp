@@ -1,5 +1,5 @@
-// Private: the deal.II objects behind ElasticModel, shared by elasticity.cpp and
-// domain_integral.cpp.
+// Private: the deal.II objects behind ElasticModel, shared by elasticity.cpp,
+// elasticity_petsc.cpp and domain_integral.cpp.
 #pragma once
 
 #include "ccnbd/fem/elasticity.hpp"
@@ -10,6 +10,8 @@
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/fe/mapping_fe.h>
 #include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/petsc_sparse_matrix.h>
+#include <deal.II/lac/petsc_vector.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
@@ -34,4 +36,21 @@ struct ElasticModel::Impl
   std::vector<PointConstraint>               pins;
   bool                                       solved = false;
 };
+
+/// PetscInitialize on first use (after ensure_mpi(); PetscFinalize at exit), errors as codes.
+void ensure_petsc();
+
+/// Backend gamg (elasticity_petsc.cpp): KSPCG + PCGAMG on A x = b, the rigid-body `modes`
+/// (column-major, owned DoFs x 6) as near null space, block size 3 when `nodal`; PETSc's options
+/// (PETSC_OPTIONS, then SolverOptions::petsc_options, in a database of this solve's own) are
+/// read last, so they override every default set here. Fills the precondition and solve times, iterations, residual and
+/// convergence of `st`.
+void solve_with_gamg(const dealii::PETScWrappers::MPI::SparseMatrix& A,
+                     const dealii::PETScWrappers::MPI::Vector&       b,
+                     dealii::PETScWrappers::MPI::Vector&             x,
+                     const std::vector<double>&                      modes,
+                     bool                                            nodal,
+                     MPI_Comm                                        comm,
+                     const SolverOptions&                            opt,
+                     SolveStats&                                     st);
 } // namespace ccnbd::fem

@@ -71,6 +71,17 @@ ParameterSet ystar_parameters()
                     "CG iteration limit; a run that hits it is flagged solver_not_converged "
                     "(well-posed CCNBD solves take 29-47 iterations with ML; a degenerate front "
                     "model ran 4000 without converging, 5.5 min)");
+  p.declare_text("fem.solver",
+                 "ml",
+                 {"ml", "gamg"},
+                 "linear solver: ml = CG + Trilinos ML through deal.II; gamg = PETSc KSPCG + "
+                 "PCGAMG, block size 3, tuned by [petsc] options and PETSC_OPTIONS (the same Y* "
+                 "to 1e-6; docs/fem-ystar.md \"Solver backends\" times both)");
+  p.declare_text("petsc.options",
+                 "",
+                 {},
+                 "PETSc options database entries for fem.solver = gamg, e.g. \"-pc_gamg_threshold "
+                 "0.02 -ksp_monitor -log_view\"; read after PETSC_OPTIONS, so they win");
   p.declare_integer("fem.amg_sweeps",
                     2,
                     Range::closed(1, 10),
@@ -192,6 +203,9 @@ ParameterSet ystar_mesh_parameters()
 SolverOptions ystar_solver_options(const ParameterSet& fp)
 {
   SolverOptions so;
+  so.backend         = fp.text("fem.solver") == "gamg" ? SolverOptions::Backend::gamg
+                                                        : SolverOptions::Backend::ml;
+  so.petsc_options   = fp.text("petsc.options");
   so.rel_tol         = fp.real("fem.rel_tol");
   so.max_iterations  = int(fp.integer("fem.max_iterations"));
   so.amg_sweeps      = int(fp.integer("fem.amg_sweeps"));

@@ -89,6 +89,13 @@ ccnbd_cli_test(ystar_unknown_specimen RC 2 OUT "--specimen 'C-99' is not in"
                NOFILE ${work}/ystar_unknown_specimen/out
                CMD ystar --specimens ${data}/dazhou-ccnbd.csv --specimen C-99
                    --out ${work}/ystar_unknown_specimen/out)
+ccnbd_cli_test(ystar_bad_solver RC 2 OUT "fem.solver.*hypre"
+               NOFILE ${work}/ystar_bad_solver/out
+               CMD ystar --specimens ${data}/dazhou-ccnbd.csv --specimen C-8 --set fem.solver=hypre
+                   --out ${work}/ystar_bad_solver/out)
+# issue 29: the FEM's PETSc backend is linked, not only its version string
+add_test(NAME cli.ccnbd_links_petsc
+         COMMAND sh -c "ldd $<TARGET_FILE:ccnbd> | grep -q libpetsc")
 ccnbd_cli_test(ystar_bad_set RC 2 OUT "--set 'n_alpha': expected key=value"
                NOFILE ${work}/ystar_bad_set/out
                CMD ystar --specimens ${data}/dazhou-ccnbd.csv --specimen C-8 --set n_alpha

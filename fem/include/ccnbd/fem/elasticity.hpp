@@ -6,8 +6,11 @@
 // symmetry_x (13) u_x = 0; crack_face (10), outer (1), kerf_wall (14) traction-free; load_patch
 // (2) carries a normal pressure (uniform, or the Hertz profile p0 sqrt(1 - (y/b)^2) scaled to a
 // given resultant force). Elements: FE_SimplexP<3>(p)^3 with MappingFE(FE_SimplexP<3>(1)).
-// Solver: CG preconditioned by smoothed-aggregation AMG (Trilinos ML) that is given the six
-// rigid-body modes as its near null space (../shared/notes/fem-methods.md, sections 3.4, 5).
+// Solver: CG preconditioned by algebraic multigrid that is given the six rigid-body modes as its
+// near null space (../shared/notes/fem-methods.md, sections 3.4, 5): Trilinos ML through deal.II
+// (SolverOptions::Backend::ml), or PETSc's KSPCG with PCGAMG, block size 3, driven by PETSc's
+// options database (Backend::gamg; elasticity_petsc.cpp). docs/fem-ystar.md "Solver backends"
+// measures both.
 // The deal.II objects live behind a pointer (model_impl.hpp) so this header stays light.
 #pragma once
 
@@ -86,8 +89,17 @@ struct Load
 
 struct SolverOptions
 {
-  double rel_tol        = 1e-10; ///< CG stop: ||r|| <= rel_tol ||b||
-  int    max_iterations = 4000;
+  enum class Backend
+  {
+    ml,  ///< deal.II SolverCG + TrilinosWrappers::PreconditionAMG (ML)
+    gamg ///< PETSc KSPCG + PCGAMG on a PETScWrappers matrix (options database honoured)
+  };
+  Backend backend        = Backend::ml;
+  double  rel_tol        = 1e-10; ///< CG stop: ||r|| <= rel_tol ||b|| (unpreconditioned norm)
+  int     max_iterations = 4000;
+  /// PETSc options database entries for the gamg backend ("-pc_gamg_threshold 0.02
+  /// -ksp_monitor"), inserted after PETSC_OPTIONS and so taking precedence over it.
+  std::string petsc_options;
   // Trilinos ML (smoothed aggregation) settings; docs/fem-ystar.md "Speed" measures them.
   int    amg_sweeps    = 2;    ///< Chebyshev smoother sweeps per level
   double amg_threshold = 0.02; ///< aggregation drop threshold
@@ -103,7 +115,9 @@ struct SolveStats
 {
   std::size_t n_cells = 0, n_dofs = 0;
   int         iterations = 0, n_ranks = 1;
-  bool        amg_nodal  = false; ///< ML aggregated by node (3 DoFs) rather than by DoF
+  bool        amg_nodal  = false; ///< AMG aggregated by node (3 DoFs) rather than by DoF
+  std::string solver     = "ml"; ///< the backend that solved: "ml" or "gamg"
+  std::size_t peak_rss_kB = 0;   ///< this process's peak resident set after the solve [kB]
   bool        converged = false;
   double      residual  = 0;
   double      t_read = 0, t_setup = 0, t_assemble = 0, t_precondition = 0, t_solve = 0;
