@@ -9,6 +9,8 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/grid/grid_in.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/grid/tria_description.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
@@ -136,9 +138,50 @@ void model_barrier()
   }
 }
 
+namespace
+{
+std::unique_ptr<parallel::TriangulationBase<3>> make_triangulation(MPI_Comm c)
+{
+  if (Utilities::MPI::n_mpi_processes(c) == 1)
+    return std::make_unique<parallel::shared::Triangulation<3>>(c);
+  return std::make_unique<parallel::fullydistributed::Triangulation<3>>(c);
+}
+
+// The mesh file into the model's triangulation. Several ranks: rank 0 reads and refines the
+// whole mesh, partitions it (METIS) and hands each rank the description of its own cells and
+// their ghosts (TriangulationDescription, deal.II's recipe for fullydistributed meshes).
+void read_mesh(ElasticModel::Impl& d, const std::string& msh_path, int n_refinements)
+{
+  const auto read = [&](Triangulation<3>& t)
+  {
+    std::ifstream in(msh_path);
+    GridIn<3>     gi;
+    gi.attach_triangulation(t);
+    gi.read_msh(in);
+    if (n_refinements > 0)
+      t.refine_global(n_refinements);
+  };
+  if (!d.distributed)
+  {
+    read(d.tria);
+    return;
+  }
+  const auto description =
+      TriangulationDescription::Utilities::create_description_from_triangulation_in_groups<3, 3>(
+          read,
+          [](Triangulation<3>& t, const MPI_Comm& comm, unsigned int)
+          { GridTools::partition_triangulation(Utilities::MPI::n_mpi_processes(comm), t); },
+          d.comm,
+          int(Utilities::MPI::n_mpi_processes(d.comm)));
+  static_cast<parallel::fullydistributed::Triangulation<3>&>(d.tria).create_triangulation(
+      description);
+}
+} // namespace
+
 ElasticModel::Impl::Impl(int p, MPI_Comm c)
-    : comm(c), tria(c), degree(p), fe_scalar(p), fe(FE_SimplexP<3>(p), 3),
-      mapping(FE_SimplexP<3>(1))
+    : comm(c), tria_owner(make_triangulation(c)), tria(*tria_owner),
+      distributed(Utilities::MPI::n_mpi_processes(c) > 1), degree(p), fe_scalar(p),
+      fe(FE_SimplexP<3>(p), 3), mapping(FE_SimplexP<3>(1))
 {
 }
 
@@ -160,14 +203,9 @@ ElasticModel::ElasticModel(const std::string& msh_path,
   const auto t0 = std::chrono::steady_clock::now();
   impl_ = std::make_unique<Impl>(degree,
                                  rank_local || fem::rank_local() ? MPI_COMM_SELF : MPI_COMM_WORLD);
-  std::ifstream in(msh_path);
-  if (!in)
+  if (!std::ifstream(msh_path))
     throw InputError("fem: cannot open mesh file '" + msh_path + "'");
-  GridIn<3> gi;
-  gi.attach_triangulation(impl_->tria);
-  gi.read_msh(in);
-  if (n_refinements > 0)
-    impl_->tria.refine_global(n_refinements);
+  read_mesh(*impl_, msh_path, n_refinements);
   stats_.t_read  = seconds_since(t0);
   stats_.n_cells = impl_->tria.n_global_active_cells();
   stats_.n_ranks = Utilities::MPI::n_mpi_processes(impl_->comm);
@@ -218,7 +256,8 @@ DynamicSparsityPattern setup_system(ElasticModel::Impl& d)
           d.constraints,
           d.fe.component_mask(FEValuesExtractors::Scalar(comp)));
 
-  // support points of every cell (all cells exist on every rank of a shared triangulation)
+  // each pin: the nearest support point of the component among this rank's cells, then the
+  // nearest over the ranks (the lowest rank on a tie); one rank alone gives its own search
   FEValues<3>                          fsp = support_point_values(d);
   const unsigned int                   nd  = d.fe.n_dofs_per_cell();
   std::vector<types::global_dof_index> dofs(nd);
@@ -229,6 +268,8 @@ DynamicSparsityPattern setup_system(ElasticModel::Impl& d)
     const Point<3>          target(pin.point[0], pin.point[1], pin.point[2]);
     for (const auto& cell : d.dof.active_cell_iterators())
     {
+      if (!cell->is_locally_owned())
+        continue;
       fsp.reinit(cell);
       cell->get_dof_indices(dofs);
       for (unsigned int i = 0; i < nd; ++i)
@@ -238,6 +279,18 @@ DynamicSparsityPattern setup_system(ElasticModel::Impl& d)
           best     = fsp.quadrature_point(i).distance(target);
           best_dof = dofs[i];
         }
+    }
+    if (Utilities::MPI::n_mpi_processes(d.comm) > 1)
+    {
+      struct
+      {
+        double value;
+        int    rank;
+      } mine{best, int(Utilities::MPI::this_mpi_process(d.comm))}, nearest{};
+      MPI_Allreduce(&mine, &nearest, 1, MPI_DOUBLE_INT, MPI_MINLOC, d.comm);
+      unsigned long long dof = best_dof;
+      MPI_Bcast(&dof, 1, MPI_UNSIGNED_LONG_LONG, nearest.rank, d.comm);
+      best_dof = types::global_dof_index(dof);
     }
     if (d.relevant.is_element(best_dof) && !d.constraints.is_constrained(best_dof))
       d.constraints.add_line(best_dof);
@@ -384,9 +437,28 @@ std::vector<double> rigid_body_modes(const ElasticModel::Impl& d)
   const std::size_t   n_local = d.owned.n_elements();
   std::vector<double> modes(6 * n_local, 0.0);
   std::vector<bool>   done(n_local, false);
-  Point<3>            centre;
-  for (const auto& v : d.tria.get_vertices())
-    centre += v / double(d.tria.n_vertices());
+  // the rotations' centre: any point gives the same span; the vertex mean where every rank
+  // holds every vertex, the bounding box's middle where each holds its own part
+  Point<3> centre;
+  if (!d.distributed)
+    for (const auto& v : d.tria.get_vertices())
+      centre += v / double(d.tria.n_vertices());
+  else
+  {
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for (const auto& cell : d.tria.active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (unsigned int v = 0; v < cell->n_vertices(); ++v)
+          for (int c = 0; c < 3; ++c)
+          {
+            lo[c] = std::min(lo[c], cell->vertex(v)[c]);
+            hi[c] = std::max(hi[c], cell->vertex(v)[c]);
+          }
+    MPI_Allreduce(MPI_IN_PLACE, lo, 3, MPI_DOUBLE, MPI_MIN, d.comm);
+    MPI_Allreduce(MPI_IN_PLACE, hi, 3, MPI_DOUBLE, MPI_MAX, d.comm);
+    for (int c = 0; c < 3; ++c)
+      centre[c] = 0.5 * (lo[c] + hi[c]);
+  }
   FEValues<3>                          fsp = support_point_values(d);
   const unsigned int                   nd  = d.fe.n_dofs_per_cell();
   std::vector<types::global_dof_index> dofs(nd);

@@ -4,6 +4,7 @@
 
 #include "ccnbd/fem/elasticity.hpp"
 
+#include <deal.II/distributed/fully_distributed_tria.h>
 #include <deal.II/distributed/shared_tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_simplex_p.h>
@@ -21,8 +22,14 @@ struct ElasticModel::Impl
 {
   Impl(int degree, MPI_Comm comm);
 
-  MPI_Comm                                   comm;
-  dealii::parallel::shared::Triangulation<3> tria;
+  MPI_Comm comm;
+  /// parallel::shared on one rank (unchanged from earlier versions); on several ranks
+  /// parallel::fullydistributed: rank 0 alone reads and partitions the mesh, and each rank then
+  /// holds only its own cells and one layer of ghosts (docs/fem-ystar.md "Solver backends":
+  /// the replicated mesh was 0.55 kB per DoF on every rank).
+  std::unique_ptr<dealii::parallel::TriangulationBase<3>> tria_owner;
+  dealii::parallel::TriangulationBase<3>&                 tria;
+  bool                                                    distributed = false;
   int                                        degree;
   dealii::FE_SimplexP<3>                     fe_scalar;
   dealii::FESystem<3>                        fe;

@@ -1,6 +1,7 @@
 // Linear isotropic small-strain elasticity on a gmsh tetrahedral mesh (mesh contract:
 // meshes/include/ccnbd/meshes/mesh_contract.hpp), deal.II 9.4 + Trilinos ML, MPI-ready
-// (parallel::shared triangulation on MPI_COMM_WORLD; one rank by default).
+// (parallel::shared triangulation on one rank, parallel::fullydistributed on several; one rank
+// by default).
 //
 // Boundary conditions by physical tag: ligament (11) u_y = 0, symmetry_z (12) u_z = 0,
 // symmetry_x (13) u_x = 0; crack_face (10), outer (1), kerf_wall (14) traction-free; load_patch
