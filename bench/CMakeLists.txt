@@ -3,9 +3,9 @@
 # dem_run: `ccnbd dem run` without the CLI's FEM dependencies (DEM studies, bench/dem_run.cpp).
 add_executable(dem_run dem_run.cpp)
 target_link_libraries(dem_run PRIVATE ccnbd_dem)
-# gmethod_run: `ccnbd gmethod DIR --E --nu` with the default options, without the FEM build.
+# gmethod_run: `ccnbd gmethod DIR --E --nu` with the default options, without the CLI.
 add_executable(gmethod_run gmethod_run.cpp)
-target_link_libraries(gmethod_run PRIVATE ccnbd_compare ccnbd_dem)
+target_link_libraries(gmethod_run PRIVATE ccnbd_pipeline ccnbd_compare ccnbd_dem)
 # fem_solver_bench: one ElasticModel solve with ML or GAMG, timed by phase
 # (scripts/fem-solver-bench.sh, docs/fem-ystar.md "Solver backends").
 add_executable(fem_solver_bench fem_solver_bench.cpp)

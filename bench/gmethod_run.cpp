@@ -2,7 +2,8 @@
 // [--out OUT_DIR]` with the default options (compare::run_gmethod, docs/gmethod.md), linked
 // against compare/ and dem/ alone, so that DEM studies (bench/dem_run) get their G-method
 // without the CLI's FEM build. The geometry is the chevron of the run's scene (summary.json).
-#include "../cli/dem_resolution.hpp"
+#include "ccnbd/pipeline/dem_resolution.hpp"
+#include "ccnbd/core/dem_run_contract.hpp"
 
 #include "ccnbd/compare/gmethod_run.hpp"
 #include "ccnbd/dem/scene.hpp"
@@ -24,7 +25,7 @@ int main(int argc, char** argv)
   {
     using namespace ccnbd;
     const std::string dir = argv[1];
-    std::ifstream     in(dir + "/summary.json");
+    std::ifstream     in(dem_run::path(dir, dem_run::summary_json));
     if (!in)
       throw InputError(dir + ": no summary.json");
     const auto scene = dem::read_scene(nlohmann::json::parse(in).at("scene").get<std::string>());
@@ -34,10 +35,10 @@ int main(int argc, char** argv)
     o.E              = 1e9 * std::atof(argv[2]);
     o.nu             = std::atof(argv[3]);
     o.elastic_source = "given on the command line (gmethod_run)";
-    o.resolution     = cli::resolution_of_run(dir);
+    o.resolution     = pipeline::resolution_of_run(dir);
     const auto r = compare::run_gmethod(
-      compare::read_ae_events(dir + "/ae_events.csv"),
-      compare::read_energy_samples(dir + "/energy.csv", dir + "/force_displacement.csv", true),
+      compare::read_ae_events(dem_run::path(dir, dem_run::ae_events_csv)),
+      compare::read_energy_samples(dem_run::path(dir, dem_run::energy_csv), dem_run::path(dir, dem_run::force_displacement_csv), true),
       *scene.chevron, o);
     compare::write_gmethod_outputs(r, o, *scene.chevron, argc == 5 ? argv[4] : dir + "/gmethod",
                                    std::string("gmethod_run ") + argv[1]);

@@ -5,6 +5,7 @@
 
 #include "ccnbd/compare/stats.hpp"
 #include "ccnbd/core/error.hpp"
+#include "ccnbd/core/format.hpp"
 #include "ccnbd/core/log.hpp"
 #include "ccnbd/core/output.hpp"
 #include "ccnbd/core/reference.hpp"
@@ -24,13 +25,6 @@ namespace ccnbd::cli
 {
 namespace
 {
-std::string fixed(double v, int p)
-{
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(p) << v;
-  return os.str();
-}
-
 /// G-method on the model's own books (paper Eq. 2-3): slope of the dissipated energy against the
 /// cracked ligament area over the post-peak steps; it should return the model's G_c.
 nlohmann::json gmethod_consistency(const fem::CcnbdCohesiveResult& r)
@@ -76,7 +70,7 @@ void write_all(const fem::CcnbdCohesiveResult& r, nlohmann::json j, const std::s
   plot.title  = r.specimen.name + ": cohesive model, load-displacement";
   plot.xlabel = "load-line displacement [mm]";
   plot.ylabel = "P [kN]";
-  pd.label    = "cohesive model (G_c = " + fixed(r.law.G_c, 1) + " J/m^2)";
+  pd.label    = "cohesive model (G_c = " + format_fixed(r.law.G_c, 1) + " J/m^2)";
   pd.style    = svg::Series::Style::line_points;
   for (const auto& s : r.run.steps)
   {
@@ -137,16 +131,8 @@ void add_cohesive(CLI::App& app, Common& common)
           cp.parse_file(opt->params);
         if (!opt->mesh_params.empty())
           mp.parse_file(opt->mesh_params);
-        std::vector<std::string> cp_keys;
-        for (const auto& kv : opt->sets)
-        {
-          const auto eq = kv.find('=');
-          if (eq == std::string::npos)
-            throw InputError("--set '" + kv + "': expected key=value (e.g. cohesive.G_c=90)");
-          const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
-          (key.rfind("mesh.", 0) == 0 ? mp : cp).set(key, value, "--set");
-          cp_keys.push_back(key);
-        }
+        const std::vector<std::string> cp_keys =
+            apply_key_values(opt->sets, cp, mp, "--set", "cohesive.G_c=90");
         // E and nu from the reference file unless given
         std::string ref = opt->reference;
         if (ref.empty() && fs::exists("data/reference-kic.csv"))
@@ -167,17 +153,7 @@ void add_cohesive(CLI::App& app, Common& common)
             cp.set("material.nu", std::to_string(rv.at("dem_nu_ucs").value), ref);
         }
         const SpecimenSet set = read_specimens(opt->specimens);
-        const Specimen*   sp  = nullptr;
-        std::string       names;
-        for (const auto& s : set.specimens)
-        {
-          names += (names.empty() ? "" : ", ") + s.name;
-          if (s.name == opt->specimen)
-            sp = &s;
-        }
-        if (!sp)
-          throw InputError("--specimen: value '" + opt->specimen + "' is not in " +
-                           opt->specimens + " (valid: " + names + ")");
+        const Specimen*   sp  = &set.find(opt->specimen, "--specimen");
         const std::string work = (fs::path(opt->out) / "mesh").string();
         const std::string vtu  = opt->no_vtu ? "" : (fs::path(opt->out) / "final.vtu").string();
         fs::create_directories(opt->out);
@@ -222,11 +198,11 @@ void add_cohesive(CLI::App& app, Common& common)
         }
         write_all(r, j, opt->out, common.command_line);
         const double Ep = r.E / (1 - r.nu * r.nu);
-        std::cout << sp->name << ": cohesive model P_max = " << fixed(r.run.P_max, 1)
-                  << " N (measured " << fixed(sp->Pmax, 1) << " N), G_c = " << fixed(r.law.G_c, 2)
-                  << " J/m^2, K_IC,CZM = " << fixed(1e-6 * std::sqrt(r.law.G_c * Ep), 4)
-                  << " MPa m^0.5, sigma_t = " << fixed(1e-6 * r.law.sigma_t, 2) << " MPa; "
-                  << r.run.steps.size() << " steps, " << fixed(r.run.wall_s, 1) << " s"
+        std::cout << sp->name << ": cohesive model P_max = " << format_fixed(r.run.P_max, 1)
+                  << " N (measured " << format_fixed(sp->Pmax, 1) << " N), G_c = " << format_fixed(r.law.G_c, 2)
+                  << " J/m^2, K_IC,CZM = " << format_fixed(1e-6 * std::sqrt(r.law.G_c * Ep), 4)
+                  << " MPa m^0.5, sigma_t = " << format_fixed(1e-6 * r.law.sigma_t, 2) << " MPa; "
+                  << r.run.steps.size() << " steps, " << format_fixed(r.run.wall_s, 1) << " s"
                   << (r.run.failure.empty() ? "" : "; FAILED: " + r.run.failure) << "\n";
         std::cout << "wrote " << (fs::path(opt->out) / "cohesive.json").string() << "\n";
       });

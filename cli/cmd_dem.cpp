@@ -1,6 +1,7 @@
 // ccnbd dem: the bonded-particle DEM engine: material parameters, and runs of scene files.
 #include "commands.hpp"
 
+#include "ccnbd/core/dem_run_contract.hpp"
 #include "ccnbd/core/log.hpp"
 #include "ccnbd/core/output.hpp"
 #include "ccnbd/dem/material.hpp"
@@ -82,8 +83,8 @@ void add_dem(CLI::App& app, Common& common)
         o.command_line = common.command_line;
         const auto  r  = dem::run_scene(ra->scene, o);
         const auto& j  = r.summary;
-        std::cout << "peak force " << j["peak_force_N"].get<double>() << " N at displacement "
-                  << j["displacement_at_peak_m"].get<double>() << " m; " << j["particles"]
+        std::cout << "peak force " << j[dem_run::key::peak_force].get<double>() << " N at displacement "
+                  << j[dem_run::key::displacement_at_peak].get<double>() << " m; " << j["particles"]
                   << " particles, " << j["bonds"] << " bonds, " << j["broken_bonds"] << " broken; "
                   << j["steps"] << " steps; " << j["particle_steps_per_second"].get<double>()
                   << " particle-steps/s; energy imbalance "

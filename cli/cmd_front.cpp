@@ -6,6 +6,7 @@
 #include "ccnbd/core/png.hpp"
 #include "ccnbd/core/csv.hpp"
 #include "ccnbd/core/error.hpp"
+#include "ccnbd/core/format.hpp"
 #include "ccnbd/core/log.hpp"
 #include "ccnbd/core/output.hpp"
 #include "ccnbd/core/specimen.hpp"
@@ -29,13 +30,6 @@ namespace
 {
 namespace fs = std::filesystem;
 
-std::string fixed(double v, int p)
-{
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(p) << v;
-  return os.str();
-}
-
 struct Context
 {
   Specimen     specimen;
@@ -52,25 +46,11 @@ Context load(const FrontArgs& a, bool with_isok)
     c.fp.parse_file(a.params);
   if (!a.mesh_params.empty())
     c.mp.parse_file(a.mesh_params);
-  for (const auto& kv : a.sets)
-  {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos)
-      throw InputError("--set '" + kv + "': expected key=value (e.g. mesh.h_front=0.5e-3)");
-    const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
-    (key.rfind("mesh.", 0) == 0 ? c.mp : c.fp).set(key, value, "--set");
-  }
+  apply_key_values(a.sets, c.fp, c.mp, "--set", "mesh.h_front=0.5e-3");
   const auto  set = read_specimens(a.specimens);
-  std::string names;
-  for (const auto& s : set.specimens)
-  {
-    names += (names.empty() ? "" : ", ") + s.name;
-    if (s.name == a.specimen || (a.specimen.empty() && set.specimens.size() == 1))
-      c.specimen = s;
-  }
-  if (c.specimen.name.empty())
-    throw InputError("--specimen: value '" + a.specimen + "' is not in " + a.specimens +
-                     " (valid: " + names + ")");
+  c.specimen = a.specimen.empty() && set.specimens.size() == 1
+                   ? set.specimens.front()
+                   : set.find(a.specimen, "--specimen");
   return c;
 }
 
@@ -180,11 +160,11 @@ void run_front_ystar(const FrontArgs& a, const std::string& front_csv, const std
   write_svg((fs::path(a.out) / "front_K.svg").string(),
             svg::to_svg(k_plot({r}, setup.scale, c.specimen.name + ": K along the front")));
   std::cout << c.specimen.name << ": curved front (" << meshes::to_string(r.model)
-            << " model), area " << fixed(r.area_ligament * 1e6, 2) << " mm^2 (alpha_eq "
-            << fixed(r.alpha_equivalent, 4) << "): Y*_energy = " << fixed(r.Y_energy, 4)
-            << ", mid-thickness " << fixed(r.Y_mid, 4) << ", mean K_I " << fixed(r.Y_meanK, 4)
-            << ", K non-uniformity " << fixed(100 * r.K_nonuniformity, 1) << " %; "
-            << r.eval.stats.n_dofs << " DoFs, " << fixed(r.wall_s, 1) << " s\n";
+            << " model), area " << format_fixed(r.area_ligament * 1e6, 2) << " mm^2 (alpha_eq "
+            << format_fixed(r.alpha_equivalent, 4) << "): Y*_energy = " << format_fixed(r.Y_energy, 4)
+            << ", mid-thickness " << format_fixed(r.Y_mid, 4) << ", mean K_I " << format_fixed(r.Y_meanK, 4)
+            << ", K non-uniformity " << format_fixed(100 * r.K_nonuniformity, 1) << " %; "
+            << r.eval.stats.n_dofs << " DoFs, " << format_fixed(r.wall_s, 1) << " s\n";
 }
 
 void run_front_stages(const FrontArgs& a, const std::string& dir, const std::string& cmd)
@@ -295,8 +275,8 @@ void run_front_stages(const FrontArgs& a, const std::string& dir, const std::str
   std::cout << c.specimen.name << ": " << done.size() << " of " << order.size()
             << " stage fronts computed";
   if (y_curved > 0)
-    std::cout << "; peak: Y*_curved = " << fixed(y_curved, 4)
-              << ", K_IC = " << fixed(kic_of(c.specimen, y_curved) * 1e-6, 4) << " MPa m^0.5";
+    std::cout << "; peak: Y*_curved = " << format_fixed(y_curved, 4)
+              << ", K_IC = " << format_fixed(kic_of(c.specimen, y_curved) * 1e-6, 4) << " MPa m^0.5";
   else
     std::cout << "; the peak front was not computed (stages.json says why)";
   std::cout << "\n";
@@ -328,7 +308,7 @@ void run_front_isok(const FrontArgs& a, const std::string& dem_front, const std:
                                     "straight front at alpha_m");
   st.name          = "STCA at alpha_m";
   crit.push_back(st);
-  shapes.push_back({"STCA at alpha_m = " + fixed(a_m / g.R, 3), st.front});
+  shapes.push_back({"STCA at alpha_m = " + format_fixed(a_m / g.R, 3), st.front});
   std::size_t best = 0;
   for (std::size_t k = 0; k < fam.members.size(); ++k)
     if (fam.members[k].result.Y_energy < fam.members[best].result.Y_energy)
@@ -336,7 +316,7 @@ void run_front_isok(const FrontArgs& a, const std::string& dem_front, const std:
   auto iso = fam.members[best].result;
   iso.name = "iso-K (smallest Y*)";
   crit.push_back(iso);
-  shapes.push_back({"iso-K at alpha_eq = " + fixed(fam.members[best].alpha_equivalent, 3),
+  shapes.push_back({"iso-K at alpha_eq = " + format_fixed(fam.members[best].alpha_equivalent, 3),
                     mirrored(fam.members[best].front.nodes)});
   j["critical"]["stca"] = fem::to_json(st);
   j["critical"]["iso_k"] = fem::to_json(iso);
@@ -401,7 +381,7 @@ void run_front_isok(const FrontArgs& a, const std::string& dem_front, const std:
   write_svg((fs::path(a.out) / "isok_ystar_area.svg").string(), svg::to_svg(pa));
   std::vector<std::pair<std::string, std::vector<fem::Point2>>> family;
   for (const auto& m : fam.members)
-    family.push_back({"alpha_eq " + fixed(m.alpha_equivalent, 3), mirrored(m.front.nodes)});
+    family.push_back({"alpha_eq " + format_fixed(m.alpha_equivalent, 3), mirrored(m.front.nodes)});
   write_svg((fs::path(a.out) / "isok_family.svg").string(),
             svg::to_svg(ligament_plot(g, family, c.specimen.name + ": iso-K front family")));
   write_svg((fs::path(a.out) / "critical_fronts.svg").string(),
@@ -411,13 +391,13 @@ void run_front_isok(const FrontArgs& a, const std::string& dem_front, const std:
             svg::to_svg(k_plot(crit, setup.scale, c.specimen.name + ": K along each front")));
   std::cout << c.specimen.name << ": iso-K family of " << fam.members.size() << " areas, "
             << fam.solves << " solves, " << fam.not_converged << " not converged; Y*_min,iso = "
-            << fixed(fam.iso_min.ymin, 4) << " at alpha_eq " << fixed(fam.iso_min.alpha_m, 4)
+            << format_fixed(fam.iso_min.ymin, 4) << " at alpha_eq " << format_fixed(fam.iso_min.alpha_m, 4)
             << (fam.iso_min.interior ? "" : " (edge of the range, not fitted)")
-            << "; STCA on the same meshes " << fixed(fam.stca_min.ymin, 4) << " at alpha_m "
-            << fixed(fam.stca_min.alpha_m, 4);
+            << "; STCA on the same meshes " << format_fixed(fam.stca_min.ymin, 4) << " at alpha_m "
+            << format_fixed(fam.stca_min.alpha_m, 4);
   if (crit.size() > 2)
-    std::cout << "; DEM critical front Y* = " << fixed(crit[2].Y_energy, 4);
-  std::cout << "; " << fixed(fam.wall_s, 1) << " s\n";
+    std::cout << "; DEM critical front Y* = " << format_fixed(crit[2].Y_energy, 4);
+  std::cout << "; " << format_fixed(fam.wall_s, 1) << " s\n";
 }
 
 void run_front_isok_near(const FrontArgs& a, double alpha_m, const std::string& cmd)
@@ -434,10 +414,10 @@ void run_front_isok_near(const FrontArgs& a, double alpha_m, const std::string& 
   j["alpha_m_stca"]    = alpha_m;
   j["kic_Pa_sqrt_m"]   = kic_of(c.specimen, r.ymin);
   write_json_summary((fs::path(a.out) / "isok_near.json").string(), j, cmd);
-  std::cout << c.specimen.name << ": Y*_min,iso = " << fixed(r.ymin, 4) << " at alpha_eq "
-            << fixed(r.alpha_eq, 3) << (r.fitted ? "" : " (not a fitted minimum)") << ", "
+  std::cout << c.specimen.name << ": Y*_min,iso = " << format_fixed(r.ymin, 4) << " at alpha_eq "
+            << format_fixed(r.alpha_eq, 3) << (r.fitted ? "" : " (not a fitted minimum)") << ", "
             << r.members.size() << " areas, " << r.solves << " solves, " << r.not_converged
-            << " not converged, " << fixed(r.cpu_s, 1) << " s CPU, " << fixed(r.wall_s, 1)
+            << " not converged, " << format_fixed(r.cpu_s, 1) << " s CPU, " << format_fixed(r.wall_s, 1)
             << " s wall\n";
 }
 

@@ -41,7 +41,7 @@ void add_geometry(CLI::App& app, Common& common)
     std::vector<std::pair<std::string, meshes::ChevronGeometry>> cases;
     if (*spec)
       for (const auto& s : read_specimens(opt->specimens).specimens)
-        cases.emplace_back(s.name, meshes::ChevronGeometry::from_notch(s.R, s.B, s.a0(), s.a1()));
+        cases.emplace_back(s.name, meshes::ChevronGeometry::of(s));
     else if (*r)
       cases.emplace_back("given",
                          meshes::ChevronGeometry::from_notch(

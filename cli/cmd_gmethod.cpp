@@ -1,6 +1,7 @@
 // ccnbd gmethod DIR: the G-method on a DEM run directory (docs/gmethod.md).
 #include "commands.hpp"
-#include "dem_resolution.hpp"
+#include "ccnbd/pipeline/dem_resolution.hpp"
+#include "ccnbd/core/dem_run_contract.hpp"
 
 #include "ccnbd/compare/gmethod_run.hpp"
 #include "ccnbd/core/error.hpp"
@@ -24,10 +25,10 @@ meshes::ChevronGeometry geometry_of_run(const std::string& dir,
   {
     for (const auto& s : read_specimens(specimens).specimens)
       if (s.name == name)
-        return meshes::ChevronGeometry::from_notch(s.R, s.B, s.a0(), s.a1());
+        return meshes::ChevronGeometry::of(s);
     throw InputError(specimens + ": no specimen named '" + name + "' (option --specimen)");
   }
-  const std::string path = dir + "/summary.json";
+  const std::string path = dem_run::path(dir, dem_run::summary_json);
   std::ifstream     in(path);
   if (!in)
     throw InputError(dir + ": no summary.json naming the scene or the geometry; give "
@@ -39,7 +40,7 @@ meshes::ChevronGeometry geometry_of_run(const std::string& dir,
     const auto scene = dem::read_scene(j["scene"].get<std::string>());
     if (scene.chevron)
       return *scene.chevron;
-    throw InputError(path + ": the run's scene " + scene.path + " is a '" + scene.shape +
+    throw InputError(path + ": the run's scene " + scene.path + " is a '" + dem::to_string(scene.shape) +
                      "' specimen, not a chevron-notched disc");
   }
   const auto& s = j.contains("geometry") ? j["geometry"] : j;
@@ -95,13 +96,13 @@ void add_gmethod(CLI::App& app, Common& common)
     ->check(CLI::PositiveNumber);
   cmd->callback([opt, &common] {
     const auto g      = geometry_of_run(opt->dir, opt->specimens, opt->specimen);
-    auto       events = compare::read_ae_events(opt->dir + "/ae_events.csv");
-    auto       energy = compare::read_energy_samples(opt->dir + "/energy.csv",
-                                                        opt->dir + "/force_displacement.csv", opt->g.subtract_damping);
+    auto       events = compare::read_ae_events(dem_run::path(opt->dir, dem_run::ae_events_csv));
+    auto       energy = compare::read_energy_samples(dem_run::path(opt->dir, dem_run::energy_csv),
+                                                        dem_run::path(opt->dir, dem_run::force_displacement_csv), opt->g.subtract_damping);
     opt->g.E          = 1e9 * opt->E_GPa;
     opt->g.nu         = opt->nu;
     opt->g.elastic_source = "given on the command line (--E, --nu)";
-    opt->g.resolution = resolution_of_run(opt->dir);
+    opt->g.resolution = pipeline::resolution_of_run(opt->dir);
     const auto r      = compare::run_gmethod(std::move(events), std::move(energy), g, opt->g);
     const std::string out = opt->out.empty() ? opt->dir + "/gmethod" : opt->out;
     compare::write_gmethod_outputs(r, opt->g, g, out, common.command_line);
@@ -115,7 +116,7 @@ void add_gmethod(CLI::App& app, Common& common)
                 r.kic_plane_stress / 1e6);
     for (const auto& w : r.warnings)
       log::warning("G-method: " + w);
-    log::info("wrote " + out + "/gmethod.json");
+    log::info("wrote " + dem_run::path(out, dem_run::gmethod_json));
   });
 }
 } // namespace

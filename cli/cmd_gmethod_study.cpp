@@ -6,6 +6,7 @@
 #include "commands.hpp"
 
 #include "ccnbd/compare/gmethod_run.hpp"
+#include "ccnbd/core/dem_run_contract.hpp"
 #include "ccnbd/compare/gmethod_study.hpp"
 #include "ccnbd/core/png.hpp"
 #include "ccnbd/core/error.hpp"
@@ -63,7 +64,7 @@ compare::StudyRun study_run(const nlohmann::json& j, const nlohmann::json& cost)
   r.particles    = j.at("particles");
   r.steps        = j.at("steps");
   r.ae_events    = j.at("ae_events");
-  r.peak_force   = j.at("peak_force_N");
+  r.peak_force   = j.at(dem_run::key::peak_force);
   r.G            = j.at("G_J_per_m2");
   r.kic          = j.at("kic_plane_strain_Pa_sqrt_m");
   r.r2_min       = j.at("r2_min");
@@ -99,9 +100,9 @@ nlohmann::json run_one(const StudyArgs& a,
   g.E              = 1e9 * a.E_GPa;
   g.nu             = a.nu;
   g.elastic_source = "given on the command line (--E, --nu)";
-  auto ev          = compare::read_ae_events(o.out_dir + "/ae_events.csv");
+  auto ev          = compare::read_ae_events(dem_run::path(o.out_dir, dem_run::ae_events_csv));
   auto en          = compare::read_energy_samples(
-      o.out_dir + "/energy.csv", o.out_dir + "/force_displacement.csv", g.subtract_damping);
+      dem_run::path(o.out_dir, dem_run::energy_csv), dem_run::path(o.out_dir, dem_run::force_displacement_csv), g.subtract_damping);
   const auto gm = compare::run_gmethod(std::move(ev), std::move(en), *scene.chevron, g);
   compare::write_gmethod_outputs(gm, g, *scene.chevron, (dir / "gmethod").string(), command_line);
   const double wall =
@@ -118,7 +119,7 @@ nlohmann::json run_one(const StudyArgs& a,
                    {"particles", dem.summary.at("particles")},
                    {"steps", dem.summary.at("steps")},
                    {"ae_events", static_cast<long>(gm.n_events)},
-                   {"peak_force_N", dem.summary.at("peak_force_N")},
+                   {"peak_force_N", dem.summary.at(dem_run::key::peak_force)},
                    {"G_J_per_m2", gm.regression.G_mean},
                    {"kic_plane_strain_Pa_sqrt_m", gm.kic_plane_strain},
                    {"r2_min", r2_min},
@@ -189,7 +190,7 @@ void add_study(CLI::App& app, Common& common)
         {
           const auto s = dem::read_scene(l);
           if (!s.chevron)
-            throw InputError(l + ": key 'scene.shape': value '" + s.shape +
+            throw InputError(l + ": key 'scene.shape': value '" + dem::to_string(s.shape) +
                              "' (the G-method study needs ccnbd scenes)");
           lv.push_back({-(s.material.radius_min + s.material.radius_max), l});
         }

@@ -72,18 +72,10 @@ void add_mesh(CLI::App& app, Common& common)
       {
         const auto  set    = read_specimens(opt->specimens);
         const auto* chosen = static_cast<const Specimen*>(nullptr);
-        std::string names;
-        for (const auto& s : set.specimens)
-        {
-          names += (names.empty() ? "" : ", ") + s.name;
-          if (s.name == opt->specimen || (opt->specimen.empty() && set.specimens.size() == 1))
-            chosen = &s;
-        }
-        if (!chosen)
-          throw InputError("--specimen: value '" + opt->specimen + "' is not in " + opt->specimens +
-                           " (valid: " + names + ")");
-        const auto g =
-            meshes::ChevronGeometry::from_notch(chosen->R, chosen->B, chosen->a0(), chosen->a1());
+        chosen = opt->specimen.empty() && set.specimens.size() == 1
+                     ? &set.specimens.front()
+                     : &set.find(opt->specimen, "--specimen");
+        const auto g = meshes::ChevronGeometry::of(*chosen);
         ParameterSet p = meshes::ccnbd_mesh_parameters();
         if (!opt->parameters.empty())
           p.parse_file(opt->parameters);

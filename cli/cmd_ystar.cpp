@@ -4,6 +4,7 @@
 #include "front_commands.hpp"
 
 #include "ccnbd/core/error.hpp"
+#include "ccnbd/core/format.hpp"
 #include "ccnbd/core/log.hpp"
 #include "ccnbd/core/output.hpp"
 #include "ccnbd/core/specimen.hpp"
@@ -23,26 +24,6 @@ namespace ccnbd::cli
 {
 namespace
 {
-/// "--set key=value": keys of section mesh go to the mesh set, the others to the FEM set.
-void apply_sets(const std::vector<std::string>& sets, ParameterSet& fem, ParameterSet& mesh)
-{
-  for (const auto& kv : sets)
-  {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos)
-      throw InputError("--set '" + kv + "': expected key=value (e.g. ystar.n_alpha=14)");
-    const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
-    (key.rfind("mesh.", 0) == 0 ? mesh : fem).set(key, value, "--set");
-  }
-}
-
-std::string fixed(double v, int p)
-{
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(p) << v;
-  return os.str();
-}
-
 void write_outputs(const fem::YstarResult& r, const std::string& dir, const std::string& cmd)
 {
   write_json_summary((std::filesystem::path(dir) / "ystar.json").string(), fem::to_json(r), cmd);
@@ -136,14 +117,11 @@ void add_ystar(CLI::App& app, Common& common)
           fp.parse_file(opt->params);
         if (!opt->mesh_params.empty())
           mp.parse_file(opt->mesh_params);
-        apply_sets(opt->sets, fp, mp);
+        apply_key_values(opt->sets, fp, mp, "--set", "ystar.n_alpha=14");
         const SpecimenSet     set = read_specimens(opt->specimens);
-        std::vector<Specimen> chosen;
-        for (const auto& s : set.specimens)
-          if (opt->specimen.empty() || s.name == opt->specimen)
-            chosen.push_back(s);
-        if (chosen.empty())
-          throw InputError("--specimen '" + opt->specimen + "' is not in " + opt->specimens);
+        const std::vector<Specimen> chosen =
+            opt->specimen.empty() ? set.specimens
+                                  : std::vector<Specimen>{set.find(opt->specimen, "--specimen")};
 
         for (const auto& s : chosen)
         {
@@ -160,23 +138,23 @@ void add_ystar(CLI::App& app, Common& common)
               continue;
             write_outputs(r, dir, common.command_line);
             const auto& e = r.minima[0];
-            std::cout << s.name << ": Y*_min = " << fixed(e.ymin, 4)
-                      << " at alpha_m = " << fixed(e.alpha_m, 4)
-                      << " (energy-averaged); mid-thickness " << fixed(r.minima[1].ymin, 4)
-                      << ", mean K " << fixed(r.minima[2].ymin, 4)
-                      << ", compliance (noisy: one mesh per alpha) " << fixed(r.minima[3].ymin, 4);
+            std::cout << s.name << ": Y*_min = " << format_fixed(e.ymin, 4)
+                      << " at alpha_m = " << format_fixed(e.alpha_m, 4)
+                      << " (energy-averaged); mid-thickness " << format_fixed(r.minima[1].ymin, 4)
+                      << ", mean K " << format_fixed(r.minima[2].ymin, 4)
+                      << ", compliance (noisy: one mesh per alpha) " << format_fixed(r.minima[3].ymin, 4);
             if (s.ymin.count("wang2013"))
-              std::cout << "; Wang 2013 " << fixed(s.ymin.at("wang2013"), 3) << " ("
-                        << fixed(100 * (e.ymin / s.ymin.at("wang2013") - 1), 2) << " %)";
+              std::cout << "; Wang 2013 " << format_fixed(s.ymin.at("wang2013"), 3) << " ("
+                        << format_fixed(100 * (e.ymin / s.ymin.at("wang2013") - 1), 2) << " %)";
             double worst = 0;
             for (const auto& p : r.curve)
               if (p.G_morph > 0 && std::abs(p.G_morph / p.G_avg - 1) > std::abs(worst))
                 worst = p.G_morph / p.G_avg - 1;
             if (worst != 0)
-              std::cout << "; morph check: G_morph vs G_avg worst " << fixed(100 * worst, 3)
+              std::cout << "; morph check: G_morph vs G_avg worst " << format_fixed(100 * worst, 3)
                         << " %";
-            std::cout << "; load patch half-width " << fixed(r.patch_half_width * 1e3, 3) << " mm; "
-                      << fixed(r.wall_s, 1) << " s\n";
+            std::cout << "; load patch half-width " << format_fixed(r.patch_half_width * 1e3, 3) << " mm; "
+                      << format_fixed(r.wall_s, 1) << " s\n";
             continue;
           }
           // mesh study: level k divides h_front and h_global by 1.3^k
@@ -216,9 +194,9 @@ void add_ystar(CLI::App& app, Common& common)
                                    {"wall_s", r.wall_s},
                                    {"ymin_energy", r.minima[0].ymin},
                                    {"error_vs_finest", err}});
-            std::cout << s.name << " level " << k << ": " << dofs << " DoFs, " << fixed(r.wall_s, 1)
-                      << " s, Y*_min = " << fixed(r.minima[0].ymin, 5) << " ("
-                      << fixed(100 * err, 3) << " % vs finest)\n";
+            std::cout << s.name << " level " << k << ": " << dofs << " DoFs, " << format_fixed(r.wall_s, 1)
+                      << " s, Y*_min = " << format_fixed(r.minima[0].ymin, 5) << " ("
+                      << format_fixed(100 * err, 3) << " % vs finest)\n";
           }
           j["cheapest_level_within_0.5_percent"] = pick;
           write_file_atomic((std::filesystem::path(dir) / "convergence.csv").string(), csv.str());

@@ -1,6 +1,7 @@
 // The figures of the comparison report (issue 9): each from the files its run left behind, with
 // the CSV behind it; "not computed: <reason>" where the data is missing.
 #include "ccnbd/compare/figures.hpp"
+#include "ccnbd/core/dem_run_contract.hpp"
 
 #include "figures_util.hpp"
 
@@ -100,12 +101,12 @@ Figure force_displacement_figure(const Report& r)
     const auto  path = dem ? artifact(*dem, "force_displacement_csv") : "";
     if (path.empty())
     {
-      missing.push_back(s.name + ": " + (dem ? missing_dem(*dem, "force_displacement.csv")
+      missing.push_back(s.name + ": " + (dem ? missing_dem(*dem, dem_run::force_displacement_csv)
                                              : "g_method not selected"));
       continue;
     }
     const auto t = read_csv_table(path);
-    const auto d = t.values("displacement_m"), f = t.values("force_N");
+    const auto d = t.values(dem_run::col::displacement), f = t.values(dem_run::col::force);
     for (std::size_t i = 0; i < d.size(); ++i)
       csv << s.name << "," << g9(d[i]) << "," << g9(f[i]) << "\n";
     auto ser  = series(s.name + " DEM", d, f, 1e3, 1e-3);
@@ -141,27 +142,27 @@ Figure energy_partition_figure(const Specimen& s, const MethodResult& dem)
   const std::string title = "Fig. 4: energy partitions, AE rate and force, " + s.name;
   const auto        epath = artifact(dem, "energy_csv"), apath = artifact(dem, "ae_events_csv");
   if (epath.empty())
-    return not_computed(id, title, missing_dem(dem, "energy.csv"));
+    return not_computed(id, title, missing_dem(dem, dem_run::energy_csv));
   if (apath.empty())
-    return not_computed(id, title, missing_dem(dem, "ae_events.csv"));
+    return not_computed(id, title, missing_dem(dem, dem_run::ae_events_csv));
   const auto e = read_csv_table(epath);
-  const auto d = e.values("displacement_m");
+  const auto d = e.values(dem_run::col::displacement);
   if (d.size() < 2)
     return not_computed(id, title, epath + ": fewer than 2 energy samples");
-  const int fcol = e.find_column({"force_N", "platen_force_N"});
+  const int fcol = e.find_column({dem_run::col::force, dem_run::col::force_legacy});
   const struct
   {
     const char* col;
     const char* label;
-  } books[] = {{"E_w_J", "boundary work E_w"},      {"E_c_J", "contact strain E_c"},
-               {"E_b_J", "bond strain E_b"},        {"E_k_J", "kinetic E_k"},
-               {"E_f_J", "friction E_f"},           {"E_d_J", "damping E_d"},
-               {"E_s_J", "E_s + E_d (Eq. 8)"}};
+  } books[] = {{dem_run::col::E_w, "boundary work E_w"},      {dem_run::col::E_c, "contact strain E_c"},
+               {dem_run::col::E_b, "bond strain E_b"},        {dem_run::col::E_k, "kinetic E_k"},
+               {dem_run::col::E_f, "friction E_f"},           {dem_run::col::E_d, "damping E_d"},
+               {dem_run::col::E_s, "E_s + E_d (Eq. 8)"}};
   const double dmax = *std::max_element(d.begin(), d.end());
   // AE: the cumulative count of events against the displacement (a rate's last bins, where the
   // crack runs through, hold ~50 000 events/mm and flatten everything before the peak).
   const auto          ae = read_csv_table(apath);
-  auto                ad = ae.values("displacement_m");
+  auto                ad = ae.values(dem_run::col::displacement);
   std::sort(ad.begin(), ad.end());
   auto cumulative = [&](double x) {
     return static_cast<double>(std::upper_bound(ad.begin(), ad.end(), x) - ad.begin());
@@ -169,9 +170,9 @@ Figure energy_partition_figure(const Specimen& s, const MethodResult& dem)
   std::vector<double> bx, bcum;
   for (std::size_t i = 0; i < d.size(); ++i)
     bx.push_back(d[i]), bcum.push_back(cumulative(d[i]));
-  std::vector<std::string> cols = {"displacement_m"};
+  std::vector<std::string> cols = {dem_run::col::displacement};
   if (fcol >= 0)
-    cols.push_back("force_N");
+    cols.push_back(dem_run::col::force);
   svg::Plot pe, pa, pf;
   for (auto* p : {&pe, &pa, &pf})
   {
@@ -188,9 +189,9 @@ Figure energy_partition_figure(const Specimen& s, const MethodResult& dem)
       cols.push_back(b.col);
       pe.series.push_back(series(b.label, d, colv.back(), 1e3, 1.0));
     }
-  if (e.find_column({"E_s_J"}) >= 0 && e.find_column({"E_d_J"}) >= 0)
+  if (e.find_column({dem_run::col::E_s}) >= 0 && e.find_column({dem_run::col::E_d}) >= 0)
   {
-    const auto res = e.values("E_s_J"), damp = e.values("E_d_J");
+    const auto res = e.values(dem_run::col::E_s), damp = e.values(dem_run::col::E_d);
     colv.emplace_back();
     for (std::size_t i = 0; i < res.size(); ++i)
       colv.back().push_back(res[i] - damp[i]);
@@ -284,7 +285,7 @@ Figure fracture_outline_figure(const Specimen& s, const MethodResult& dem)
     p.series.push_back(pos);
     p.series.push_back(neg);
   }
-  const auto g = meshes::ChevronGeometry::from_notch(s.R, s.B, s.a0(), s.a1());
+  const auto g = meshes::ChevronGeometry::of(s);
   for (double sign : {1.0, -1.0})
   {
     svg::Series n;
@@ -348,7 +349,7 @@ Figure energy_area_figure(const Specimen& s, const MethodResult& dem)
     l.color = "#9ecae1";
     l.label = &g == &groups.front() ? "fits of the " + std::to_string(groups.size()) + " groups"
                                     : "";
-    slopes += (slopes.empty() ? "" : ", ") + fmt(G, 1);
+    slopes += (slopes.empty() ? "" : ", ") + format_fixed(G, 1);
     p.series.push_back(l);
   }
   if (widest && std::isfinite(G_used))
@@ -364,10 +365,10 @@ Figure energy_area_figure(const Specimen& s, const MethodResult& dem)
     l.x      = {1e6 * A[i0], 1e6 * A[i1]};
     l.y      = {fit[i0], fit[i1]};
     l.color  = "#d62728";
-    l.label  = "G used: " + fmt(G_used, 1) + " J/m^2";
+    l.label  = "G used: " + format_fixed(G_used, 1) + " J/m^2";
     p.series.push_back(l);
-    fit_text = "G = " + fmt(G_used, 1) + " J/m^2 +- " +
-               fmt(j.value("G_standard_uncertainty_J_per_m2", 0.0), 1) +
+    fit_text = "G = " + format_fixed(G_used, 1) + " J/m^2 +- " +
+               format_fixed(j.value("G_standard_uncertainty_J_per_m2", 0.0), 1) +
                " (standard uncertainty, the nested groups taken as fully correlated), the "
                "inverse-variance weighted mean of the groups' slopes, drawn through the centroid "
                "of the widest group's samples (" +

@@ -28,7 +28,7 @@ Figure critical_fronts_figure(const Specimen& s, const std::map<std::string, Met
 {
   const std::string id    = "fig9_fronts_" + safe(s.name);
   const std::string title = "Fig. 9: critical fronts, " + s.name;
-  const auto        g     = meshes::ChevronGeometry::from_notch(s.R, s.B, s.a0(), s.a1());
+  const auto        g     = meshes::ChevronGeometry::of(s);
   svg::Plot         p;
   p.title        = s.name + ": critical crack fronts on the crack plane (x > 0 side)";
   p.xlabel       = "x along the crack [mm]";
@@ -74,7 +74,7 @@ Figure critical_fronts_figure(const Specimen& s, const std::map<std::string, Met
   {
     const double a = stca->details["alpha_m"].get<double>() * s.R;
     const double h = g.ligament_half_width(a);
-    add("STCA at alpha_m = " + fmt(a / s.R, 3) + " (FEM)", Polyline{{a, a}, {-h, h}}, "#1f77b4");
+    add("STCA at alpha_m = " + format_fixed(a / s.R, 3) + " (FEM)", Polyline{{a, a}, {-h, h}}, "#1f77b4");
   }
   else
     absent("STCA at alpha_m", why("fem_stca"));

@@ -65,10 +65,6 @@ std::vector<Group> kic_groups(const Report& r)
   return out;
 }
 
-std::string num(double v)
-{
-  return fmt(v, 2);
-}
 } // namespace
 
 // The axis rule (docs/report.md): the unflagged cells, the paper's values and the SCB line set
@@ -126,19 +122,19 @@ Figure kic_by_method_figure(const Report& r)
         "fill=\"white\"/>\n<text x=\""
      << W / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\" font-weight=\"bold\">"
      << "Mode-I fracture toughness of the CCNBD specimens (Fig. 8)</text>\n";
-  os << "<rect x=\"" << num(x0) << "\" y=\"" << num(y0) << "\" width=\"" << num(w)
-     << "\" height=\"" << num(h) << "\" fill=\"none\" stroke=\"black\"/>\n";
+  os << "<rect x=\"" << format_fixed(x0, 2) << "\" y=\"" << format_fixed(y0, 2) << "\" width=\"" << format_fixed(w, 2)
+     << "\" height=\"" << format_fixed(h, 2) << "\" fill=\"none\" stroke=\"black\"/>\n";
   const auto ticks = svg::nice_ticks(0, axis.top);
   const int  digits =
       ticks.size() > 1 ? std::max(0, static_cast<int>(-std::floor(std::log10(ticks[1] - ticks[0]))))
                        : 1;
   for (double t : ticks)
     if (t <= axis.top * (1 + 1e-12))
-      os << "<line x1=\"" << num(x0) << "\" x2=\"" << num(x0 + w) << "\" y1=\"" << num(py(t))
-         << "\" y2=\"" << num(py(t)) << "\" stroke=\"#e0e0e0\"/>\n<text x=\"" << num(x0 - 6)
-         << "\" y=\"" << num(py(t) + 4) << "\" text-anchor=\"end\">" << fmt(t, digits)
+      os << "<line x1=\"" << format_fixed(x0, 2) << "\" x2=\"" << format_fixed(x0 + w, 2) << "\" y1=\"" << format_fixed(py(t), 2)
+         << "\" y2=\"" << format_fixed(py(t), 2) << "\" stroke=\"#e0e0e0\"/>\n<text x=\"" << format_fixed(x0 - 6, 2)
+         << "\" y=\"" << format_fixed(py(t) + 4, 2) << "\" text-anchor=\"end\">" << format_fixed(t, digits)
          << "</text>\n";
-  os << "<text transform=\"translate(" << num(x0 - 58) << "," << num(y0 + h / 2)
+  os << "<text transform=\"translate(" << format_fixed(x0 - 58, 2) << "," << format_fixed(y0 + h / 2, 2)
      << ") rotate(-90)\" text-anchor=\"middle\">K_IC [MPa m^0.5]</text>\n";
   const double slot = w / cats.size(), bw = 0.8 * slot / std::max<std::size_t>(1, groups.size());
   std::ostringstream labels; // the values of clipped bars, drawn over every bar
@@ -150,14 +146,14 @@ Figure kic_by_method_figure(const Report& r)
       if (!std::isfinite(b.value))
         continue;
       const double x = x0 + i * slot + 0.1 * slot + k * bw, xc = x + 0.46 * bw;
-      os << "<rect x=\"" << num(x) << "\" y=\"" << num(py(b.value)) << "\" width=\""
-         << num(bw * 0.92) << "\" height=\"" << num(py(0) - py(b.value)) << "\" fill=\""
+      os << "<rect x=\"" << format_fixed(x, 2) << "\" y=\"" << format_fixed(py(b.value), 2) << "\" width=\""
+         << format_fixed(bw * 0.92, 2) << "\" height=\"" << format_fixed(py(0) - py(b.value), 2) << "\" fill=\""
          << groups[k].color << "\"/>\n";
       if (b.error > 0)
-        os << "<path d=\"M" << num(xc) << "," << num(py(b.value - b.error)) << "V"
-           << num(py(b.value + b.error)) << "M" << num(xc - 4) << ","
-           << num(py(b.value - b.error)) << "h8"
-           << (b.value + b.error <= axis.top ? "M" + num(xc - 4) + "," + num(py(b.value + b.error)) + "h8"
+        os << "<path d=\"M" << format_fixed(xc, 2) << "," << format_fixed(py(b.value - b.error), 2) << "V"
+           << format_fixed(py(b.value + b.error), 2) << "M" << format_fixed(xc - 4, 2) << ","
+           << format_fixed(py(b.value - b.error), 2) << "h8"
+           << (b.value + b.error <= axis.top ? "M" + format_fixed(xc - 4, 2) + "," + format_fixed(py(b.value + b.error), 2) + "h8"
                                              : std::string())
            << "\" stroke=\"black\" fill=\"none\"/>\n";
       if (b.value <= axis.top)
@@ -165,45 +161,45 @@ Figure kic_by_method_figure(const Report& r)
       // Clipped: a break in the bar, a triangle above the frame, the value on a white label.
       clipped          = true;
       const double yb  = y0 + 0.06 * h;
-      os << "<path d=\"M" << num(x - 1) << "," << num(yb + 3) << "l" << num(bw * 0.92 + 2) << ",-6"
-         << "v5l" << num(-(bw * 0.92 + 2)) << ",6z\" fill=\"white\" stroke=\"black\" "
+      os << "<path d=\"M" << format_fixed(x - 1, 2) << "," << format_fixed(yb + 3, 2) << "l" << format_fixed(bw * 0.92 + 2, 2) << ",-6"
+         << "v5l" << format_fixed(-(bw * 0.92 + 2), 2) << ",6z\" fill=\"white\" stroke=\"black\" "
             "stroke-width=\"0.8\"/>\n<path d=\"M"
-         << num(xc - 5) << "," << num(y0 - 1) << "l5,-8l5,8z\" fill=\"black\"/>\n";
-      const std::string v = fmt(b.value, 2) + (b.error > 0 ? " +- " + fmt(b.error, 2) : "");
+         << format_fixed(xc - 5, 2) << "," << format_fixed(y0 - 1, 2) << "l5,-8l5,8z\" fill=\"black\"/>\n";
+      const std::string v = format_fixed(b.value, 2) + (b.error > 0 ? " +- " + format_fixed(b.error, 2) : "");
       const double      lw = 7.2 * v.size() + 6;
-      labels << "<g transform=\"translate(" << num(xc) << "," << num(yb + 8) << ") rotate(90)\">"
-             << "<rect x=\"0\" y=\"-8\" width=\"" << num(lw) << "\" height=\"16\" fill=\"white\" "
+      labels << "<g transform=\"translate(" << format_fixed(xc, 2) << "," << format_fixed(yb + 8, 2) << ") rotate(90)\">"
+             << "<rect x=\"0\" y=\"-8\" width=\"" << format_fixed(lw, 2) << "\" height=\"16\" fill=\"white\" "
              << "stroke=\"" << groups[k].color << "\"/><text x=\"3\" y=\"4.5\" font-size=\"12\" "
              << "font-weight=\"bold\">" << v << "</text></g>\n";
     }
   os << labels.str();
   for (std::size_t i = 0; i < cats.size(); ++i)
-    os << "<text x=\"" << num(x0 + (i + 0.5) * slot) << "\" y=\"" << num(y0 + h + 18)
+    os << "<text x=\"" << format_fixed(x0 + (i + 0.5) * slot, 2) << "\" y=\"" << format_fixed(y0 + h + 18, 2)
        << "\" text-anchor=\"middle\">" << xml(cats[i]) << "</text>\n";
   const double ref = r.reference_kic / 1e6;
   if (ref > 0)
-    os << "<line x1=\"" << num(x0) << "\" x2=\"" << num(x0 + w) << "\" y1=\"" << num(py(ref))
-       << "\" y2=\"" << num(py(ref)) << "\" stroke=\"black\" stroke-dasharray=\"6,4\"/>\n";
+    os << "<line x1=\"" << format_fixed(x0, 2) << "\" x2=\"" << format_fixed(x0 + w, 2) << "\" y1=\"" << format_fixed(py(ref), 2)
+       << "\" y2=\"" << format_fixed(py(ref), 2) << "\" stroke=\"black\" stroke-dasharray=\"6,4\"/>\n";
   double ly = y0 + 16;
   for (const auto& g : groups)
   {
-    os << "<rect x=\"" << num(x0 + w + 16) << "\" y=\"" << num(ly - 10) << "\" width=\"22\" "
-       << "height=\"10\" fill=\"" << g.color << "\"/>\n<text x=\"" << num(x0 + w + 44) << "\" y=\""
-       << num(ly) << "\">" << xml(g.label) << "</text>\n";
+    os << "<rect x=\"" << format_fixed(x0 + w + 16, 2) << "\" y=\"" << format_fixed(ly - 10, 2) << "\" width=\"22\" "
+       << "height=\"10\" fill=\"" << g.color << "\"/>\n<text x=\"" << format_fixed(x0 + w + 44, 2) << "\" y=\""
+       << format_fixed(ly, 2) << "\">" << xml(g.label) << "</text>\n";
     ly += 20;
   }
   if (ref > 0)
   {
-    os << "<line x1=\"" << num(x0 + w + 16) << "\" x2=\"" << num(x0 + w + 38) << "\" y1=\""
-       << num(ly - 5) << "\" y2=\"" << num(ly - 5) << "\" stroke=\"black\" "
-       << "stroke-dasharray=\"6,4\"/>\n<text x=\"" << num(x0 + w + 44) << "\" y=\"" << num(ly)
-       << "\">SCB reference " << fmt(ref, 2) << "</text>\n";
+    os << "<line x1=\"" << format_fixed(x0 + w + 16, 2) << "\" x2=\"" << format_fixed(x0 + w + 38, 2) << "\" y1=\""
+       << format_fixed(ly - 5, 2) << "\" y2=\"" << format_fixed(ly - 5, 2) << "\" stroke=\"black\" "
+       << "stroke-dasharray=\"6,4\"/>\n<text x=\"" << format_fixed(x0 + w + 44, 2) << "\" y=\"" << format_fixed(ly, 2)
+       << "\">SCB reference " << format_fixed(ref, 2) << "</text>\n";
     ly += 20;
   }
   if (clipped)
-    os << "<path d=\"M" << num(x0 + w + 22) << "," << num(ly) << "l5,-8l5,8z\" fill=\"black\"/>\n"
-       << "<text x=\"" << num(x0 + w + 44) << "\" y=\"" << num(ly) << "\">outlier: bar clipped at "
-       << fmt(axis.top, 2) << ", value written</text>\n";
+    os << "<path d=\"M" << format_fixed(x0 + w + 22, 2) << "," << format_fixed(ly, 2) << "l5,-8l5,8z\" fill=\"black\"/>\n"
+       << "<text x=\"" << format_fixed(x0 + w + 44, 2) << "\" y=\"" << format_fixed(ly, 2) << "\">outlier: bar clipped at "
+       << format_fixed(axis.top, 2) << ", value written</text>\n";
   os << "</svg>\n";
 
   std::ostringstream csv, clip_text;
@@ -227,7 +223,7 @@ Figure kic_by_method_figure(const Report& r)
           << g9(it != s.kic_published.end() ? it->second : nan_v) << "\n";
       if (clip)
         clip_text << (clip_text.tellp() > 0 ? "; " : "") << s.name << " " << m.label << " "
-                  << fmt(res.kic / 1e6, 2) << (res.flags.empty() ? "" : " (flagged)");
+                  << format_fixed(res.kic / 1e6, 2) << (res.flags.empty() ? "" : " (flagged)");
     }
     csv << "mean," << m.key << ",," << g9(ms.n ? ms.mean : nan_v) << ","
         << g9(ms.n > 1 ? ms.sd : nan_v) << ",," << ms.n << ",,"
@@ -235,7 +231,7 @@ Figure kic_by_method_figure(const Report& r)
         << g9(ms.has_paper ? ms.paper_mean : nan_v) << "\n";
     if (ms.n && ms.mean / 1e6 > axis.top)
       clip_text << (clip_text.tellp() > 0 ? "; " : "") << "mean of " << m.label << " "
-                << fmt(ms.mean / 1e6, 2) << " +- " << fmt(ms.sd / 1e6, 2);
+                << format_fixed(ms.mean / 1e6, 2) << " +- " << format_fixed(ms.sd / 1e6, 2);
   }
   return drawn_figure(
       "kic_by_method",
@@ -249,9 +245,9 @@ Figure kic_by_method_figure(const Report& r)
                           ? ", the values published by Xu et al. (grey) and the SCB reference "
                             "(dashed)"
                           : " (no reference K_IC: no SCB line)") +
-          ". The axis (top " + fmt(axis.top, 2) + " MPa m^0.5) is set by the unflagged values" +
+          ". The axis (top " + format_fixed(axis.top, 2) + " MPa m^0.5) is set by the unflagged values" +
           (r.reference_kic > 0 ? ", the paper's and the SCB line" : "") + "; a bar above " +
-          fmt(axis.outlier_above, 2) + " MPa m^0.5 is clipped at the top (triangle), its value written" +
+          format_fixed(axis.outlier_above, 2) + " MPa m^0.5 is clipped at the top (triangle), its value written" +
           (clip_text.tellp() > 0 ? ": " + clip_text.str() : std::string(": none")) + ".");
 }
 } // namespace ccnbd::compare

@@ -166,12 +166,12 @@ std::string dem_resolution_statement(const std::string& path, double r2_floor,
   if (!with_convergence)
     ;
   else if (s.cheapest >= 0 && s.cheapest != s.finest)
-    os << "The cheapest level within " << fmt(100 * s.tolerance, 0) << " % of the finest at 2 "
+    os << "The cheapest level within " << format_fixed(100 * s.tolerance, 0) << " % of the finest at 2 "
        << "standard errors is " << s.levels[s.cheapest].level << ": the DEM K_IC converges. ";
   else
-    os << "No coarser level is within " << fmt(100 * s.tolerance, 0) << " % of the finest ("
+    os << "No coarser level is within " << format_fixed(100 * s.tolerance, 0) << " % of the finest ("
        << F.level << ", " << F.runs << " run" << (F.runs == 1 ? "" : "s") << ", "
-       << fmt(1e3 * F.radius_mean, 2) << " mm) at 2 standard errors"
+       << format_fixed(1e3 * F.radius_mean, 2) << " mm) at 2 standard errors"
        << (F.runs < 2 ? " (with one run there, no standard error is known)" : "")
        << ": convergence is not shown. ";
   // the exponent over the runs of the levels where the G-method holds
@@ -209,9 +209,9 @@ std::string dem_resolution_statement(const std::string& path, double r2_floor,
   const double hw = student_t_quantile(0.975, double(n) - 2) * se;
   const bool   resolved = std::abs(fit.slope) > hw;
   os << "K_IC against the particle radius, least squares over " << n << " runs"
-     << (left_out.empty() ? "" : " (left out, a regression group with R^2 < " + fmt(r2_floor, 2) +
+     << (left_out.empty() ? "" : " (left out, a regression group with R^2 < " + format_fixed(r2_floor, 2) +
                                      ": " + left_out + ")")
-     << ": K_IC ~ r^" << fmt(fit.slope, 2) << " +- " << fmt(hw, 2) << " (95 %), "
+     << ": K_IC ~ r^" << format_fixed(fit.slope, 2) << " +- " << format_fixed(hw, 2) << " (95 %), "
      << (resolved ? "a resolved dependence on the particle size: the DEM K_IC is a property of "
                     "the model's resolution as much as of the material"
                   : "no resolved dependence on the particle size: within the seeds' scatter the "
@@ -273,13 +273,13 @@ Figure dem_resolution_figure(const std::string&                                 
   const bool        iv_band = fhw > 0;
   const double      half    = iv_band ? fhw : s.tolerance * F.kic_mean;
   const std::string band_label =
-      "finest level " + F.level + ": " + fmt(F.kic_mean / 1e6, 3) + " +- " + fmt(half / 1e6, 3) +
-      (iv_band ? " (95 %)" : " (" + fmt(100 * s.tolerance, 0) + " %; one run, no interval)");
+      "finest level " + F.level + ": " + format_fixed(F.kic_mean / 1e6, 3) + " +- " + format_fixed(half / 1e6, 3) +
+      (iv_band ? " (95 %)" : " (" + format_fixed(100 * s.tolerance, 0) + " %; one run, no interval)");
   p.xmin = xmin / 1.3;
   p.xmax = xmax * 1.3;
   for (double sign : {-1.0, 1.0})
   {
-    svg::Series b{sign < 0 ? (iv_band ? "finest, +- 95 %" : "finest, +- " + fmt(100 * s.tolerance, 0) + " %")
+    svg::Series b{sign < 0 ? (iv_band ? "finest, +- 95 %" : "finest, +- " + format_fixed(100 * s.tolerance, 0) + " %")
                            : "", {*p.xmin, *p.xmax},
                   {(F.kic_mean + sign * half) / 1e6, (F.kic_mean + sign * half) / 1e6},
                   svg::Series::Style::line};
@@ -317,7 +317,7 @@ Figure dem_resolution_figure(const std::string&                                 
   q.xmax = rmax * 1.3;
   for (std::size_t k = 0; k < reference_lines.size(); ++k)
   {
-    svg::Series l{reference_lines[k].second + " " + fmt(reference_lines[k].first / 1e6, 3),
+    svg::Series l{reference_lines[k].second + " " + format_fixed(reference_lines[k].first / 1e6, 3),
                   {*q.xmin, *q.xmax},
                   {reference_lines[k].first / 1e6, reference_lines[k].first / 1e6},
                   svg::Series::Style::line};

@@ -1,6 +1,7 @@
 // Helpers shared by figures.cpp and figures_fronts.cpp (private to compare/src).
 #pragma once
 
+#include "ccnbd/core/format.hpp"
 #include "ccnbd/compare/figures.hpp"
 #include "ccnbd/core/svg_plot.hpp"
 
@@ -22,13 +23,6 @@ inline std::string g9(double v)
     return "";
   char b[32];
   std::snprintf(b, sizeof b, "%.9g", v);
-  return b;
-}
-
-inline std::string fmt(double v, int digits)
-{
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
   return b;
 }
 

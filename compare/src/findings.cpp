@@ -16,7 +16,6 @@ namespace ccnbd::compare
 {
 namespace
 {
-using figures_detail::fmt;
 
 std::string signed_pct(double v)
 {
@@ -79,7 +78,7 @@ std::vector<std::string> report_findings(const Report& r)
   for (std::size_t i = 0; i < r.methods.size(); ++i)
     if (r.summary[i].n > 0)
       gaps += (gaps.empty() ? "" : "; ") + r.methods[i].label + " " +
-              fmt(r.summary[i].mean / 1e6, 3) + " (" + signed_pct(r.summary[i].vs_reference_percent) +
+              format_fixed(r.summary[i].mean / 1e6, 3) + " (" + signed_pct(r.summary[i].vs_reference_percent) +
               ", n = " + std::to_string(r.summary[i].n) + ")";
   if (!(ref > 0))
   {
@@ -87,13 +86,13 @@ std::vector<std::string> report_findings(const Report& r)
     for (std::size_t i = 0; i < r.methods.size(); ++i)
       if (r.summary[i].n > 0)
         means += (means.empty() ? "" : "; ") + r.methods[i].label + " " +
-                 fmt(r.summary[i].mean / 1e6, 3) + " (n = " + std::to_string(r.summary[i].n) + ")";
+                 format_fixed(r.summary[i].mean / 1e6, 3) + " (n = " + std::to_string(r.summary[i].n) + ")";
     out.push_back("No reference K_IC was given, so no CCNBD-SCB gap is computed. Mean K_IC over "
                   "the specimens [MPa m^0.5]: " + (means.empty() ? "none computed" : means) + ".");
   }
   else if (!gaps.empty())
     out.push_back("The CCNBD-SCB gap, as the mean K_IC over the specimens against the SCB "
-                  "reference " + fmt(ref / 1e6, 3) + " MPa m^0.5: " + gaps + ".");
+                  "reference " + format_fixed(ref / 1e6, 3) + " MPa m^0.5: " + gaps + ".");
   // 2. Does the G-method narrow the gap?
   const auto* gm   = summary_of(r, "g_method");
   const auto* isrm = summary_of(r, "isrm");
@@ -109,13 +108,13 @@ std::vector<std::string> report_findings(const Report& r)
         continue;
       ++with_interval;
       covering += std::abs(c.kic - ref) <= c.kic_half_width;
-      cells += (cells.empty() ? "" : ", ") + s.name + " " + fmt(c.kic / 1e6, 3) + " +- " +
-               fmt(c.kic_half_width / 1e6, 3);
+      cells += (cells.empty() ? "" : ", ") + s.name + " " + format_fixed(c.kic / 1e6, 3) + " +- " +
+               format_fixed(c.kic_half_width / 1e6, 3);
     }
     out.push_back(
         std::string("The DEM G-method ") + (dg < di ? "narrows" : "does not narrow") +
-        " the gap: its mean lies " + fmt(dg, 1) + " % from SCB against " + fmt(di, 1) +
-        " % for ISRM (" + (dg < di ? "narrower by " : "wider by ") + fmt(std::abs(di - dg), 1) +
+        " the gap: its mean lies " + format_fixed(dg, 1) + " % from SCB against " + format_fixed(di, 1) +
+        " % for ISRM (" + (dg < di ? "narrower by " : "wider by ") + format_fixed(std::abs(di - dg), 1) +
         " percentage points)." +
         (with_interval ? " Its cells with their 95 % intervals (MPa m^0.5): " + cells + "; " +
                              std::to_string(covering) + " of " + std::to_string(with_interval) +
@@ -159,7 +158,7 @@ std::vector<std::string> report_findings(const Report& r)
     if (checked > 0)
       s += " A second route to the DEM front's Y* on the same mesh (the mesh morphed along the "
            "front's normal, its ends sliding along the saw-cut edge) gives, against the domain "
-           "integral: " + routes + " (tolerance " + fmt(100 * tol, 1) + " %; " +
+           "integral: " + routes + " (tolerance " + format_fixed(100 * tol, 1) + " %; " +
            std::to_string(flagged) + " of " + std::to_string(checked) + " fronts flagged).";
     s += " The report does not generalise the curvature effect beyond these fronts: fronts "
          "whose centre and edges lie several millimetres apart (the paper's Fig. 6 shapes, and "
@@ -176,13 +175,13 @@ std::vector<std::string> report_findings(const Report& r)
       const auto& c = r.results.at(s.name).at("g_method");
       if (c.computed && c.details.contains("kic_with_damping_work"))
         cells += (cells.empty() ? "" : ", ") + s.name + " " +
-                 fmt(c.details["kic_with_damping_work"].value("mean_Pa_sqrt_m", 0.0) / 1e6, 3);
+                 format_fixed(c.details["kic_with_damping_work"].value("mean_Pa_sqrt_m", 0.0) / 1e6, 3);
     }
     if (!cells.empty())
       out.push_back("The G-method's K_IC depends strongly on one modelling choice: the cells "
                     "count as fracture energy E_s the Eq. 8 "
                     "residual less the work of the DEM's numerical damping (mean " +
-                    fmt(gm->mean / 1e6, 3) + " MPa m^0.5); with the damping work counted as "
+                    format_fixed(gm->mean / 1e6, 3) + " MPa m^0.5); with the damping work counted as "
                     "fracture energy the same runs give (MPa m^0.5, mean over the seeds) " +
                     cells + ". The paper's Eq. 8 has no damping term.");
   }
@@ -200,7 +199,7 @@ std::vector<std::string> report_findings(const Report& r)
       const auto& c = det["consistency_over_seeds"];
       same += (same.empty() ? "" : "; ") + sp.name + " " +
               signed_pct(100 * c.value("mean_gmethod_over_lefm_minus_1", 0.0)) + " +- " +
-              fmt(100 * c.value("half_width_95", 0.0), 1) + " % (" +
+              format_fixed(100 * c.value("half_width_95", 0.0), 1) + " % (" +
               std::to_string(c.value("n_seeds", 0)) + " seeds)";
       std::string p;
       if (c.contains("with_damping_work_mean") && c["with_damping_work_mean"].is_number())
@@ -209,7 +208,7 @@ std::vector<std::string> report_findings(const Report& r)
       if (c.contains("off_plane_energy_fraction_mean") &&
           c["off_plane_energy_fraction_mean"].is_number())
         p += std::string(p.empty() ? "" : ", ") + "off-plane breaks hold " +
-             fmt(100 * c["off_plane_energy_fraction_mean"].get<double>(), 0) +
+             format_fixed(100 * c["off_plane_energy_fraction_mean"].get<double>(), 0) +
              " % of the broken bonds' energy";
       if (c.contains("r_curve_window_G_mean_J_per_m2") &&
           c["r_curve_window_G_mean_J_per_m2"].is_array() &&
@@ -217,7 +216,7 @@ std::vector<std::string> report_findings(const Report& r)
       {
         std::string w;
         for (const auto& v : c["r_curve_window_G_mean_J_per_m2"])
-          w += (w.empty() ? "" : ", ") + fmt(v.get<double>(), 0);
+          w += (w.empty() ? "" : ", ") + format_fixed(v.get<double>(), 0);
         // the growth step that holds the peak in most seeds
         std::map<int, int> votes;
         for (const auto& v : c.value("r_curve_peak_window_per_seed", std::vector<int>()))
@@ -230,7 +229,7 @@ std::vector<std::string> report_findings(const Report& r)
              "growth " + w + " J/m^2" +
              (peak >= 0 ? " (the peak in step " + std::to_string(peak + 1) + ")" : "") +
              (c.contains("G_mean_J_per_m2") && c["G_mean_J_per_m2"].is_number()
-                  ? " against the G-method's G " + fmt(c["G_mean_J_per_m2"].get<double>(), 0)
+                  ? " against the G-method's G " + format_fixed(c["G_mean_J_per_m2"].get<double>(), 0)
                   : std::string());
       }
       if (!p.empty())

@@ -1,4 +1,5 @@
 #include "ccnbd/compare/gmethod_run.hpp"
+#include "ccnbd/core/dem_run_contract.hpp"
 
 #include "ccnbd/compare/kic.hpp"
 #include "ccnbd/core/csv.hpp"
@@ -29,9 +30,9 @@ int require(const CsvTable& t, const std::vector<std::string>& names)
 std::vector<AeEvent> read_ae_events(const std::string& path)
 {
   const auto t  = read_csv_table(path);
-  const int  cs = require(t, {"step"}), cx = require(t, {"x_m"}), cy = require(t, {"y_m"}),
-            cz = require(t, {"z_m"});
-  const int            ce = t.find_column({"energy_J"}); // optional
+  const int  cs = require(t, {dem_run::col::step}), cx = require(t, {dem_run::col::x}), cy = require(t, {dem_run::col::y}),
+            cz = require(t, {dem_run::col::z});
+  const int            ce = t.find_column({dem_run::col::energy}); // optional
   std::vector<AeEvent> ev;
   for (std::size_t i = 0; i < t.rows.size(); ++i)
     ev.push_back({static_cast<long>(t.at(i, cs)), t.at(i, cx), t.at(i, cy), t.at(i, cz),
@@ -44,16 +45,16 @@ std::vector<EnergySample> read_energy_samples(const std::string& path,
                                               bool               subtract_damping)
 {
   const auto t  = read_csv_table(path);
-  const int  cs = require(t, {"step"});
-  int        cf = t.find_column({"force_N", "platen_force_N"});
+  const int  cs = require(t, {dem_run::col::step});
+  int        cf = t.find_column({dem_run::col::force, dem_run::col::force_legacy});
   // Forces from a separate force-displacement table, by step.
   std::vector<std::pair<long, double>> forces;
   if (cf < 0)
   {
     if (force_path.empty())
-      require(t, {"force_N"}); // throws
+      require(t, {dem_run::col::force}); // throws
     const auto f  = read_csv_table(force_path);
-    const int  fs = require(f, {"step"}), ff = require(f, {"force_N", "platen_force_N"});
+    const int  fs = require(f, {dem_run::col::step}), ff = require(f, {dem_run::col::force, dem_run::col::force_legacy});
     for (std::size_t i = 0; i < f.rows.size(); ++i)
       forces.emplace_back(static_cast<long>(f.at(i, fs)), f.at(i, ff));
     std::stable_sort(forces.begin(), forces.end());
@@ -65,12 +66,12 @@ std::vector<EnergySample> read_energy_samples(const std::string& path,
                                std::make_pair(step, std::numeric_limits<double>::infinity()));
     return it == forces.begin() ? forces.front().second : std::prev(it)->second;
   };
-  const int  ces = t.find_column({"E_s_J", "fracture_energy_J"});
+  const int  ces = t.find_column({dem_run::col::E_s, dem_run::col::E_s_legacy});
   std::vector<int> parts;
   if (ces < 0)
-    for (const char* n : {"E_w_J", "E_c_J", "E_b_J", "E_k_J", "E_f_J"})
+    for (const char* n : {dem_run::col::E_w, dem_run::col::E_c, dem_run::col::E_b, dem_run::col::E_k, dem_run::col::E_f})
       parts.push_back(require(t, {n}));
-  const int cd = subtract_damping ? t.find_column({"E_d_J"}) : -1;
+  const int cd = subtract_damping ? t.find_column({dem_run::col::E_d}) : -1;
   std::vector<EnergySample> s;
   for (std::size_t i = 0; i < t.rows.size(); ++i)
   {
@@ -288,7 +289,7 @@ void write_gmethod_outputs(const GMethodReport&           r,
                            const std::string&             dir,
                            const std::string&             command_line)
 {
-  write_file_atomic(dir + "/energy_area.csv", [&](std::ostream& os) {
+  write_file_atomic(dem_run::path(dir, dem_run::energy_area_csv), [&](std::ostream& os) {
     os << "step,force_N,area_m2,E_s_J\n";
     char b[160];
     for (const auto& s : r.samples)
@@ -297,7 +298,7 @@ void write_gmethod_outputs(const GMethodReport&           r,
       os << b;
     }
   });
-  write_file_atomic(dir + "/fronts.csv", [&](std::ostream& os) {
+  write_file_atomic(dem_run::path(dir, dem_run::fronts_csv), [&](std::ostream& os) {
     os << "# fracture outline at the paper's six stages; x of the front on both sides\n"
           "stage,step,z_m,x_front_pos_m,x_front_neg_m,notch_x_m,events_pos,events_neg\n";
     for (const auto& s : r.stages)
@@ -312,7 +313,7 @@ void write_gmethod_outputs(const GMethodReport&           r,
   // longest run of adjacent cracked slices (critical_front_outline).
   for (const auto& s : r.stages)
     if (s.name == "peak" && s.sample >= 0)
-      write_file_atomic(dir + "/critical_front.csv", [&](std::ostream& os) {
+      write_file_atomic(dem_run::path(dir, dem_run::critical_front_csv), [&](std::ostream& os) {
         os << "# critical front at peak force (G-method outline, mean of the +x and -x sides' "
               "fronts per slice, longest run of adjacent cracked slices),\n# crack plane y = 0, from notch edge to notch edge\nx_m,z_m\n";
         for (const auto& p : front_polyline(critical_front_outline(s.outline, g), g, +1))
@@ -386,6 +387,6 @@ void write_gmethod_outputs(const GMethodReport&           r,
   if (have_svg_to_png()) // PNG copies of Figs. 6 and 7 for people
     for (const char* f : {"/fronts.svg", "/energy_area.svg"})
       png_from_svg(dir + f);
-  write_json_summary(dir + "/gmethod.json", to_json(r, o), command_line);
+  write_json_summary(dem_run::path(dir, dem_run::gmethod_json), to_json(r, o), command_line);
 }
 } // namespace ccnbd::compare

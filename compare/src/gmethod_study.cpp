@@ -1,5 +1,6 @@
 #include "ccnbd/compare/gmethod_study.hpp"
 
+#include "ccnbd/core/format.hpp"
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/svg_plot.hpp"
 
@@ -29,12 +30,6 @@ void mean_sd(const std::vector<double>& v, double& mean, double& sd)
   sd = std::sqrt(sd / static_cast<double>(v.size() - 1));
 }
 
-std::string fmt(double v, const char* f = "%.6g")
-{
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 } // namespace
 
 // Issue 6, "speed and accuracy side by side": per level mean and sd of K_IC over seeds; the
@@ -49,14 +44,14 @@ StudySummary summarize_study(const std::vector<StudyRun>& runs, double tolerance
   {
     if (!std::isfinite(r.kic) || !(r.radius_mean > 0))
       throw InputError("gmethod study: run " + r.level + " seed " + std::to_string(r.seed) +
-                       ": K_IC = " + fmt(r.kic) + ", mean radius = " + fmt(r.radius_mean) +
+                       ": K_IC = " + format_g(r.kic, 6) + ", mean radius = " + format_g(r.radius_mean, 6) +
                        " m (need a finite K_IC and a radius > 0)");
     auto& v = by[r.level];
     if (v.empty())
       order.push_back(r.level);
     else if (std::fabs(v.front()->radius_mean - r.radius_mean) > 1e-9 * r.radius_mean)
       throw InputError("gmethod study: level '" + r.level + "' has runs with mean radius " +
-                       fmt(v.front()->radius_mean) + " and " + fmt(r.radius_mean) + " m");
+                       format_g(v.front()->radius_mean, 6) + " and " + format_g(r.radius_mean, 6) + " m");
     v.push_back(&r);
   }
   for (const auto& name : order)
@@ -114,9 +109,9 @@ StudySummary summarize_study(const std::vector<StudyRun>& runs, double tolerance
                    std::fabs(L.kic_rel_to_finest) + 2 * L.kic_rel_se <= tolerance);
     if (!finest && !L.within_tolerance && std::fabs(L.kic_rel_to_finest) <= tolerance)
       unresolved << "; " << L.level << " is within by its mean ("
-                 << fmt(100 * L.kic_rel_to_finest, "%+.2f") << " %) but not resolved: "
+                 << format_printf("%+.2f", 100 * L.kic_rel_to_finest) << " %) but not resolved: "
                  << (std::isfinite(L.kic_rel_se)
-                         ? "2 standard errors = " + fmt(200 * L.kic_rel_se, "%.2f") + " %"
+                         ? "2 standard errors = " + format_printf("%.2f", 200 * L.kic_rel_se) + " %"
                          : std::string("one run, no scatter known"));
     if (L.within_tolerance && (s.cheapest < 0 || L.wall_mean < s.levels[s.cheapest].wall_mean))
       s.cheapest = static_cast<int>(i);
@@ -127,16 +122,16 @@ StudySummary summarize_study(const std::vector<StudyRun>& runs, double tolerance
     os << "only one level (" << C.level << "): nothing to compare";
   else if (s.cheapest == s.finest)
     os << "no coarser level is within " << 100 * tolerance << " % of the finest ("
-       << C.level << ", K_IC " << fmt(kfine / 1e6, "%.4f") << " MPa m^0.5) with its difference "
+       << C.level << ", K_IC " << format_printf("%.4f", kfine / 1e6) << " MPa m^0.5) with its difference "
        << "widened by 2 standard errors: the study is not converged at the resolutions run"
        << unresolved.str();
   else
     os << "cheapest level within " << 100 * tolerance << " % of the finest ("
        << s.levels[s.finest].level << "): " << C.level << " (mean radius "
-       << fmt(C.radius_mean * 1e3, "%.3g") << " mm, K_IC " << fmt(C.kic_mean / 1e6, "%.4f")
-       << " MPa m^0.5, " << fmt(100 * C.kic_rel_to_finest, "%+.2f") << " % +- "
-       << fmt(200 * C.kic_rel_se, "%.2f") << " % (2 SE), " << fmt(C.wall_mean, "%.0f")
-       << " s per run against " << fmt(s.levels[s.finest].wall_mean, "%.0f") << " s)"
+       << format_printf("%.3g", C.radius_mean * 1e3) << " mm, K_IC " << format_printf("%.4f", C.kic_mean / 1e6)
+       << " MPa m^0.5, " << format_printf("%+.2f", 100 * C.kic_rel_to_finest) << " % +- "
+       << format_printf("%.2f", 200 * C.kic_rel_se) << " % (2 SE), " << format_printf("%.0f", C.wall_mean)
+       << " s per run against " << format_printf("%.0f", s.levels[s.finest].wall_mean) << " s)"
        << unresolved.str();
   s.note = os.str();
   return s;
@@ -148,10 +143,10 @@ std::string runs_csv(const std::vector<StudyRun>& runs)
   os << "level,radius_mean_m,seed,particles,steps,ae_events,peak_force_N,G_J_per_m2,"
         "kic_plane_strain_Pa_sqrt_m,r2_min,r2_mean,wall_s,warnings\n";
   for (const auto& r : runs)
-    os << r.level << ',' << fmt(r.radius_mean) << ',' << r.seed << ',' << r.particles << ','
-       << r.steps << ',' << r.ae_events << ',' << fmt(r.peak_force) << ',' << fmt(r.G) << ','
-       << fmt(r.kic) << ',' << fmt(r.r2_min) << ',' << fmt(r.r2_mean) << ','
-       << fmt(r.wall_seconds) << ',' << r.warnings << '\n';
+    os << r.level << ',' << format_g(r.radius_mean, 6) << ',' << r.seed << ',' << r.particles << ','
+       << r.steps << ',' << r.ae_events << ',' << format_g(r.peak_force, 6) << ',' << format_g(r.G, 6) << ','
+       << format_g(r.kic, 6) << ',' << format_g(r.r2_min, 6) << ',' << format_g(r.r2_mean, 6) << ','
+       << format_g(r.wall_seconds, 6) << ',' << r.warnings << '\n';
   return os.str();
 }
 
@@ -162,11 +157,11 @@ std::string levels_csv(const StudySummary& s)
         "kic_mean_Pa_sqrt_m,kic_sd_Pa_sqrt_m,kic_rel_to_finest,kic_rel_se,within_tolerance,r2_min,"
         "wall_mean_s\n";
   for (const auto& L : s.levels)
-    os << L.level << ',' << fmt(L.radius_mean) << ',' << L.runs << ',' << fmt(L.particles) << ','
-       << fmt(L.ae_events) << ',' << fmt(L.peak_force_mean) << ',' << fmt(L.peak_force_sd) << ','
-       << fmt(L.kic_mean) << ',' << fmt(L.kic_sd) << ',' << fmt(L.kic_rel_to_finest) << ','
-       << fmt(L.kic_rel_se) << ',' << (L.within_tolerance ? 1 : 0) << ','
-       << fmt(L.r2_min) << ',' << fmt(L.wall_mean) << '\n';
+    os << L.level << ',' << format_g(L.radius_mean, 6) << ',' << L.runs << ',' << format_g(L.particles, 6) << ','
+       << format_g(L.ae_events, 6) << ',' << format_g(L.peak_force_mean, 6) << ',' << format_g(L.peak_force_sd, 6) << ','
+       << format_g(L.kic_mean, 6) << ',' << format_g(L.kic_sd, 6) << ',' << format_g(L.kic_rel_to_finest, 6) << ','
+       << format_g(L.kic_rel_se, 6) << ',' << (L.within_tolerance ? 1 : 0) << ','
+       << format_g(L.r2_min, 6) << ',' << format_g(L.wall_mean, 6) << '\n';
   return os.str();
 }
 
@@ -200,7 +195,7 @@ std::string study_svg(const StudySummary& s)
       x1 = std::max(x1, L.wall_mean);
     for (double f : {1 - s.tolerance, 1 + s.tolerance})
     {
-      svg::Series band{f < 1 ? "finest level +- " + fmt(100 * s.tolerance, "%.0f") + " %" : "",
+      svg::Series band{f < 1 ? "finest level +- " + format_printf("%.0f", 100 * s.tolerance) + " %" : "",
                        {x0, x1}, {k * f, k * f}, svg::Series::Style::line};
       band.dashed = true;
       band.color  = "#aa3333";

@@ -1,5 +1,6 @@
 #include "ccnbd/compare/report.hpp"
 
+#include "ccnbd/core/format.hpp"
 #include "ccnbd/compare/figures.hpp"
 #include "ccnbd/compare/kic.hpp"
 #include "ccnbd/core/png.hpp"
@@ -22,13 +23,6 @@ namespace ccnbd::compare
 {
 namespace
 {
-std::string fmt(double v, int digits)
-{
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
-}
-
 std::string html_escape(const std::string& s)
 {
   std::string o;
@@ -175,9 +169,9 @@ Report build_report(const SpecimenSet& set, std::vector<Method> methods, double 
         res.compute_wall_s = res.wall_s;
       log::info("report: stage " + std::to_string(k) + "/" + std::to_string(n) + ": " + m.key +
                 " on " + s.name + ": " +
-                (res.computed ? "K_IC " + fmt(res.kic / 1e6, 3) + " MPa m^0.5"
+                (res.computed ? "K_IC " + format_fixed(res.kic / 1e6, 3) + " MPa m^0.5"
                               : "not computed (" + res.reason + ")") +
-                (res.cached ? ", cached" : "") + ", " + fmt(res.wall_s, 2) + " s");
+                (res.cached ? ", cached" : "") + ", " + format_fixed(res.wall_s, 2) + " s");
       row[m.key] = res;
     }
   }
@@ -341,14 +335,14 @@ Table specimen_table(const Report& r)
     t.header.push_back(m.label + ": Y* / K_IC [MPa m^0.5]");
   for (const auto& s : r.set.specimens)
   {
-    std::vector<std::string> row = {s.name,          fmt(1e3 * s.R, 1), fmt(1e3 * s.B, 2),
-                                    fmt(s.alpha0, 3), fmt(s.alpha1, 3), fmt(s.Pmax, 1)};
+    std::vector<std::string> row = {s.name,          format_fixed(1e3 * s.R, 1), format_fixed(1e3 * s.B, 2),
+                                    format_fixed(s.alpha0, 3), format_fixed(s.alpha1, 3), format_fixed(s.Pmax, 1)};
     for (const auto& m : r.methods)
     {
       const auto& res = r.results.at(s.name).at(m.key);
       std::string cell =
-        res.computed ? (res.ystar > 0 ? fmt(res.ystar, 3) + " / " : "") + fmt(res.kic / 1e6, 3) +
-                           (res.kic_half_width > 0 ? " +- " + fmt(res.kic_half_width / 1e6, 3) : "")
+        res.computed ? (res.ystar > 0 ? format_fixed(res.ystar, 3) + " / " : "") + format_fixed(res.kic / 1e6, 3) +
+                           (res.kic_half_width > 0 ? " +- " + format_fixed(res.kic_half_width / 1e6, 3) : "")
                      : "not computed: " + res.reason;
       if (!res.flags.empty())
         cell += " (flagged)";
@@ -369,12 +363,12 @@ Table summary_table(const Report& r)
     const auto& m  = r.summary[i];
     const auto  nc = "not computed: no specimen computed";
     t.rows.push_back(
-      {r.methods[i].label, std::to_string(m.n), m.n ? fmt(m.mean / 1e6, 3) : nc,
-       m.n > 1 ? fmt(m.sd / 1e6, 3) : m.n ? "not computed: n = 1" : nc,
-       !(r.reference_kic > 0) ? "no reference" : m.n ? fmt(m.vs_reference_percent, 1) : nc,
-       m.has_paper ? fmt(m.paper_mean / 1e6, 3) : "not published",
+      {r.methods[i].label, std::to_string(m.n), m.n ? format_fixed(m.mean / 1e6, 3) : nc,
+       m.n > 1 ? format_fixed(m.sd / 1e6, 3) : m.n ? "not computed: n = 1" : nc,
+       !(r.reference_kic > 0) ? "no reference" : m.n ? format_fixed(m.vs_reference_percent, 1) : nc,
+       m.has_paper ? format_fixed(m.paper_mean / 1e6, 3) : "not published",
        !(r.reference_kic > 0) ? "no reference"
-       : m.has_paper          ? fmt(100.0 * (m.paper_mean / r.reference_kic - 1.0), 1)
+       : m.has_paper          ? format_fixed(100.0 * (m.paper_mean / r.reference_kic - 1.0), 1)
                               : "not published"});
   }
   return t;
@@ -443,7 +437,7 @@ Table stages_table(const Report& r)
       t.rows.push_back(
         {s.name, m.key,
          !res.computed ? "not computed" : res.cached ? "computed (cached)" : "computed",
-         fmt(res.wall_s, 2), fmt(res.compute_wall_s, 2),
+         format_fixed(res.wall_s, 2), format_fixed(res.compute_wall_s, 2),
          res.seed >= 0 ? std::to_string(res.seed) : "none (deterministic)",
          it == res.artifacts.end() ? "none recorded" : link(r, it->second)});
     }
@@ -512,7 +506,7 @@ std::string provenance_lines(const Report& r, bool as_html)
     "toolkit " + p.toolkit_version + ", " + p.build_type + " build",
     "written " + p.time_utc + " on " + r.machine.host + " (" + r.machine.cpu_model + ", " +
       std::to_string(r.machine.cores) + " cores)",
-    "wall time of the methods in this run " + fmt(r.wall_s, 2) + " s (per stage below)"};
+    "wall time of the methods in this run " + format_fixed(r.wall_s, 2) + " s (per stage below)"};
   if (!r.machine.versions.empty())
     l.push_back("libraries: " + r.machine.versions);
   for (const auto& [role, path] : r.inputs)
@@ -540,7 +534,7 @@ std::string reference_sentence(const Report& r, bool as_html)
     return "No reference K_IC (no reference file): the methods are compared with each other "
            "only; no SCB line, no gap to a straight-notch method" +
            std::string(r.reference_source.empty() ? "." : " (" + r.reference_source + ").");
-  const std::string v = fmt(r.reference_kic / 1e6, 2);
+  const std::string v = format_fixed(r.reference_kic / 1e6, 2);
   if (as_html)
     return "Reference K<sub>IC</sub> by SCB: " + v + " MPa m<sup>0.5</sup> (" +
            html_escape(r.reference_source) + ").";

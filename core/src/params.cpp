@@ -363,4 +363,24 @@ std::string ParameterSet::to_string() const
   }
   return os.str();
 }
+
+std::vector<std::string> apply_key_values(const std::vector<std::string>& sets,
+                                          ParameterSet&                   main,
+                                          ParameterSet&                   mesh,
+                                          const std::string&              option,
+                                          const std::string&              example)
+{
+  std::vector<std::string> keys;
+  for (const auto& kv : sets)
+  {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError(option + " '" + kv + "': expected key=value" +
+                       (example.empty() ? "" : " (e.g. " + example + ")"));
+    const std::string key = kv.substr(0, eq);
+    (key.rfind("mesh.", 0) == 0 ? mesh : main).set(key, kv.substr(eq + 1), option);
+    keys.push_back(key);
+  }
+  return keys;
+}
 } // namespace ccnbd

@@ -179,6 +179,18 @@ SpecimenSet parse_specimens(const std::string& text, const std::string& path)
   return set;
 }
 
+const Specimen& SpecimenSet::find(const std::string& name, const std::string& where) const
+{
+  std::string names;
+  for (const auto& s : specimens)
+  {
+    if (s.name == name)
+      return s;
+    names += (names.empty() ? "" : ", ") + s.name;
+  }
+  throw InputError(where + ": value '" + name + "' is not in " + path + " (valid: " + names + ")");
+}
+
 SpecimenSet read_specimens(const std::string& path)
 {
   return parse_specimens(read_text_file(path, "specimen file"), path);

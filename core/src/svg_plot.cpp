@@ -1,5 +1,7 @@
 #include "ccnbd/core/svg_plot.hpp"
 
+#include "ccnbd/core/format.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -35,13 +37,6 @@ std::string esc(const std::string& s)
         o += c;
     }
   return o;
-}
-
-std::string num(double v)
-{
-  char b[32];
-  std::snprintf(b, sizeof b, "%.2f", v);
-  return b;
 }
 
 std::string tick_label(double v, double step)
@@ -112,16 +107,16 @@ void header(std::ostringstream& os, int W, int H, const std::string& title)
 void axes(std::ostringstream& os, const Frame& f, const std::string& xl, const std::string& yl,
           bool xticks)
 {
-  os << "<rect x=\"" << num(f.x0) << "\" y=\"" << num(f.y0) << "\" width=\"" << num(f.w)
-     << "\" height=\"" << num(f.h) << "\" fill=\"none\" stroke=\"black\"/>\n";
+  os << "<rect x=\"" << format_fixed(f.x0, 2) << "\" y=\"" << format_fixed(f.y0, 2) << "\" width=\"" << format_fixed(f.w, 2)
+     << "\" height=\"" << format_fixed(f.h, 2) << "\" fill=\"none\" stroke=\"black\"/>\n";
   const auto yt = f.ly ? log_ticks(f.ymin, f.ymax) : nice_ticks(f.ymin, f.ymax);
   for (double t : yt)
   {
     if (t < f.ymin - 1e-12 * std::abs(f.ymax - f.ymin) || t > f.ymax + 1e-12 * std::abs(f.ymax))
       continue;
-    os << "<line x1=\"" << num(f.x0) << "\" x2=\"" << num(f.x0 + f.w) << "\" y1=\"" << num(f.py(t))
-       << "\" y2=\"" << num(f.py(t)) << "\" stroke=\"#e0e0e0\"/>\n";
-    os << "<text x=\"" << num(f.x0 - 6) << "\" y=\"" << num(f.py(t) + 4)
+    os << "<line x1=\"" << format_fixed(f.x0, 2) << "\" x2=\"" << format_fixed(f.x0 + f.w, 2) << "\" y1=\"" << format_fixed(f.py(t), 2)
+       << "\" y2=\"" << format_fixed(f.py(t), 2) << "\" stroke=\"#e0e0e0\"/>\n";
+    os << "<text x=\"" << format_fixed(f.x0 - 6, 2) << "\" y=\"" << format_fixed(f.py(t) + 4, 2)
        << "\" text-anchor=\"end\">" << tick_label(t, f.ly ? t : yt.size() > 1 ? yt[1] - yt[0] : 1)
        << "</text>\n";
   }
@@ -132,16 +127,16 @@ void axes(std::ostringstream& os, const Frame& f, const std::string& xl, const s
     {
       if (t < f.xmin - 1e-12 * std::abs(f.xmax - f.xmin) || t > f.xmax + 1e-12 * std::abs(f.xmax))
         continue;
-      os << "<line y1=\"" << num(f.y0) << "\" y2=\"" << num(f.y0 + f.h) << "\" x1=\"" << num(f.px(t))
-         << "\" x2=\"" << num(f.px(t)) << "\" stroke=\"#e0e0e0\"/>\n";
-      os << "<text x=\"" << num(f.px(t)) << "\" y=\"" << num(f.y0 + f.h + 18)
+      os << "<line y1=\"" << format_fixed(f.y0, 2) << "\" y2=\"" << format_fixed(f.y0 + f.h, 2) << "\" x1=\"" << format_fixed(f.px(t), 2)
+         << "\" x2=\"" << format_fixed(f.px(t), 2) << "\" stroke=\"#e0e0e0\"/>\n";
+      os << "<text x=\"" << format_fixed(f.px(t), 2) << "\" y=\"" << format_fixed(f.y0 + f.h + 18, 2)
          << "\" text-anchor=\"middle\">" << tick_label(t, f.lx ? t : xt.size() > 1 ? xt[1] - xt[0] : 1)
          << "</text>\n";
     }
   }
-  os << "<text x=\"" << num(f.x0 + f.w / 2) << "\" y=\"" << num(f.y0 + f.h + 40)
+  os << "<text x=\"" << format_fixed(f.x0 + f.w / 2, 2) << "\" y=\"" << format_fixed(f.y0 + f.h + 40, 2)
      << "\" text-anchor=\"middle\">" << esc(xl) << "</text>\n";
-  os << "<text transform=\"translate(" << num(f.x0 - 58) << "," << num(f.y0 + f.h / 2)
+  os << "<text transform=\"translate(" << format_fixed(f.x0 - 58, 2) << "," << format_fixed(f.y0 + f.h / 2, 2)
      << ") rotate(-90)\" text-anchor=\"middle\">" << esc(yl) << "</text>\n";
 }
 
@@ -154,10 +149,10 @@ void legend(std::ostringstream& os, const Frame& f, const std::vector<std::strin
     if (labels[i].empty())
       continue;
     const double x = f.x0 + f.w + 12;
-    os << "<line x1=\"" << num(x) << "\" x2=\"" << num(x + 22) << "\" y1=\"" << num(y - 4)
-       << "\" y2=\"" << num(y - 4) << "\" stroke=\"" << colors[i] << "\" stroke-width=\"3\""
+    os << "<line x1=\"" << format_fixed(x, 2) << "\" x2=\"" << format_fixed(x + 22, 2) << "\" y1=\"" << format_fixed(y - 4, 2)
+       << "\" y2=\"" << format_fixed(y - 4, 2) << "\" stroke=\"" << colors[i] << "\" stroke-width=\"3\""
        << (dashed[i] ? " stroke-dasharray=\"6,4\"" : "") << "/>\n";
-    os << "<text x=\"" << num(x + 28) << "\" y=\"" << num(y) << "\">" << esc(labels[i])
+    os << "<text x=\"" << format_fixed(x + 28, 2) << "\" y=\"" << format_fixed(y, 2) << "\">" << esc(labels[i])
        << "</text>\n";
     y += 20;
   }
@@ -241,8 +236,8 @@ std::string to_svg(const Plot& p)
   axes(os, f, p.xlabel, p.ylabel, true);
   std::vector<std::string> labels, colors;
   std::vector<bool>        dashed;
-  os << "<clipPath id=\"c\"><rect x=\"" << num(f.x0) << "\" y=\"" << num(f.y0) << "\" width=\""
-     << num(f.w) << "\" height=\"" << num(f.h) << "\"/></clipPath>\n<g clip-path=\"url(#c)\">\n";
+  os << "<clipPath id=\"c\"><rect x=\"" << format_fixed(f.x0, 2) << "\" y=\"" << format_fixed(f.y0, 2) << "\" width=\""
+     << format_fixed(f.w, 2) << "\" height=\"" << format_fixed(f.h, 2) << "\"/></clipPath>\n<g clip-path=\"url(#c)\">\n";
   for (std::size_t k = 0; k < p.series.size(); ++k)
   {
     const auto&       s     = p.series[k];
@@ -253,13 +248,13 @@ std::string to_svg(const Plot& p)
          << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << " points=\"";
       for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
         if (f.ok(s.x[i], s.y[i]))
-          os << num(f.px(s.x[i])) << "," << num(f.py(s.y[i])) << " ";
+          os << format_fixed(f.px(s.x[i]), 2) << "," << format_fixed(f.py(s.y[i]), 2) << " ";
       os << "\"/>\n";
     }
     if (s.style != Series::Style::line)
       for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
         if (f.ok(s.x[i], s.y[i]))
-          os << "<circle cx=\"" << num(f.px(s.x[i])) << "\" cy=\"" << num(f.py(s.y[i]))
+          os << "<circle cx=\"" << format_fixed(f.px(s.x[i]), 2) << "\" cy=\"" << format_fixed(f.py(s.y[i]), 2)
              << "\" r=\"2.5\" fill=\"" << color << "\"/>\n";
     labels.push_back(s.label);
     colors.push_back(color);
@@ -297,15 +292,15 @@ std::string to_svg(const BarChart& c)
       if (!std::isfinite(g.values[i]))
         continue;
       const double x = f.x0 + i * slot + 0.1 * slot + k * bw;
-      os << "<rect x=\"" << num(x) << "\" y=\"" << num(f.py(g.values[i])) << "\" width=\""
-         << num(bw * 0.92) << "\" height=\"" << num(f.py(0) - f.py(g.values[i])) << "\" fill=\""
+      os << "<rect x=\"" << format_fixed(x, 2) << "\" y=\"" << format_fixed(f.py(g.values[i]), 2) << "\" width=\""
+         << format_fixed(bw * 0.92, 2) << "\" height=\"" << format_fixed(f.py(0) - f.py(g.values[i]), 2) << "\" fill=\""
          << color << "\"/>\n";
       if (i < g.errors.size() && g.errors[i] > 0)
       {
         const double xc = x + 0.46 * bw, lo = f.py(g.values[i] - g.errors[i]),
                      hi = f.py(g.values[i] + g.errors[i]);
-        os << "<path d=\"M" << num(xc) << "," << num(lo) << "V" << num(hi) << "M" << num(xc - 4)
-           << "," << num(lo) << "h8M" << num(xc - 4) << "," << num(hi)
+        os << "<path d=\"M" << format_fixed(xc, 2) << "," << format_fixed(lo, 2) << "V" << format_fixed(hi, 2) << "M" << format_fixed(xc - 4, 2)
+           << "," << format_fixed(lo, 2) << "h8M" << format_fixed(xc - 4, 2) << "," << format_fixed(hi, 2)
            << "h8\" stroke=\"black\" fill=\"none\"/>\n";
       }
     }
@@ -313,12 +308,12 @@ std::string to_svg(const BarChart& c)
     colors.push_back(color);
   }
   for (std::size_t i = 0; i < nc; ++i)
-    os << "<text x=\"" << num(f.x0 + (i + 0.5) * slot) << "\" y=\"" << num(f.y0 + f.h + 18)
+    os << "<text x=\"" << format_fixed(f.x0 + (i + 0.5) * slot, 2) << "\" y=\"" << format_fixed(f.y0 + f.h + 18, 2)
        << "\" text-anchor=\"middle\">" << esc(c.categories[i]) << "</text>\n";
   for (const auto& [v, label] : c.reference_lines)
-    os << "<line x1=\"" << num(f.x0) << "\" x2=\"" << num(f.x0 + f.w) << "\" y1=\"" << num(f.py(v))
-       << "\" y2=\"" << num(f.py(v)) << "\" stroke=\"black\" stroke-dasharray=\"6,4\"/>\n<text x=\""
-       << num(f.x0 + f.w - 4) << "\" y=\"" << num(f.py(v) - 5) << "\" text-anchor=\"end\">"
+    os << "<line x1=\"" << format_fixed(f.x0, 2) << "\" x2=\"" << format_fixed(f.x0 + f.w, 2) << "\" y1=\"" << format_fixed(f.py(v), 2)
+       << "\" y2=\"" << format_fixed(f.py(v), 2) << "\" stroke=\"black\" stroke-dasharray=\"6,4\"/>\n<text x=\""
+       << format_fixed(f.x0 + f.w - 4, 2) << "\" y=\"" << format_fixed(f.py(v) - 5, 2) << "\" text-anchor=\"end\">"
        << esc(label) << "</text>\n";
   legend(os, f, labels, colors, std::vector<bool>(labels.size(), false));
   os << "</svg>\n";

@@ -1,4 +1,5 @@
 #include "ccnbd/dem/calibrate.hpp"
+#include "ccnbd/core/dem_run_contract.hpp"
 
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/log.hpp"
@@ -8,7 +9,7 @@
 #include "ccnbd/dem/calibrated_material.hpp"
 #include "ccnbd/dem/scene.hpp"
 
-#include "calibration_format.hpp"
+#include "ccnbd/core/format.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -23,11 +24,10 @@ namespace fs = std::filesystem;
 
 namespace
 {
-using detail::num;
 
 void scale(ParameterSet& p, const std::string& key, double f)
 {
-  p.set(key, num(p.real(key) * f), "calibration");
+  p.set(key, format_g(p.real(key) * f, 9), "calibration");
 }
 
 nlohmann::json to_json(const CalibrationIteration& it)
@@ -54,11 +54,11 @@ std::string csv_of(const std::vector<CalibrationIteration>& its)
         "youngs_modulus_Pa,poisson_ratio,error_peak_force,error_youngs_modulus,"
         "error_poisson_ratio,wall_s\n";
   for (const auto& it : its)
-    os << it.iteration << ',' << num(it.factors.strength) << ',' << num(it.factors.modulus) << ','
-       << num(it.factors.ratio) << ',' << num(it.response.peak_force) << ','
-       << num(it.response.youngs_modulus) << ',' << num(it.response.poisson_ratio) << ','
-       << num(it.error_peak_force) << ',' << num(it.error_modulus) << ','
-       << num(it.error_poisson) << ',' << num(it.response.wall_seconds) << '\n';
+    os << it.iteration << ',' << format_g(it.factors.strength, 9) << ',' << format_g(it.factors.modulus, 9) << ','
+       << format_g(it.factors.ratio, 9) << ',' << format_g(it.response.peak_force, 9) << ','
+       << format_g(it.response.youngs_modulus, 9) << ',' << format_g(it.response.poisson_ratio, 9) << ','
+       << format_g(it.error_peak_force, 9) << ',' << format_g(it.error_modulus, 9) << ','
+       << format_g(it.error_poisson, 9) << ',' << format_g(it.response.wall_seconds, 9) << '\n';
   return os.str();
 }
 
@@ -95,7 +95,7 @@ double youngs_modulus_from_curve(const std::vector<Sample>& s, double area, doub
     }
   if (x.size() < 3 || !(fmax > 0))
     throw std::invalid_argument("youngs_modulus_from_curve: fewer than 3 samples between " +
-                                num(lo) + " and " + num(hi) + " of the peak force");
+                                format_g(lo, 9) + " and " + format_g(hi, 9) + " of the peak force");
   double mx = 0, my = 0;
   for (std::size_t i = 0; i < x.size(); ++i)
   {
@@ -129,7 +129,7 @@ std::string calibrated_scene_text(const std::string&        scene_path,
   {
     p.set("run.snapshots", "no", "calibration");
     p.set("run.checkpoint_interval", "1000000000000", "calibration");
-    p.set("run.stop_force_fraction", num(stop_force_fraction), "calibration");
+    p.set("run.stop_force_fraction", format_g(stop_force_fraction, 9), "calibration");
   }
   for (const char* k : {"bond.tensile_strength",
                         "bond.tensile_strength_sd",
@@ -196,7 +196,7 @@ CalibrationResponse evaluate(const CalibrationOptions& o,
     const auto s    = run_scene(scene, ro);
     nlohmann::json j;
     if (!run.modulus)
-      j["peak_force_N"] = s.summary.at("peak_force_N").get<double>();
+      j[dem_run::key::peak_force] = s.summary.at(dem_run::key::peak_force).get<double>();
     else if (s.summary.contains("youngs_modulus_Pa"))
     {
       j["youngs_modulus_Pa"] = s.summary["youngs_modulus_Pa"].get<double>();
@@ -205,8 +205,8 @@ CalibrationResponse evaluate(const CalibrationOptions& o,
     else
     {
       const Scene sc = read_scene(scene);
-      if (sc.shape != "ucs")
-        throw InputError(o.modulus_scene + ": key 'scene.shape': value '" + sc.shape +
+      if (sc.shape != dem::SceneShape::ucs)
+        throw InputError(o.modulus_scene + ": key 'scene.shape': value '" + to_string(sc.shape) +
                          "' (the modulus scene must be 'ucs')");
       j["youngs_modulus_Pa"] = youngs_modulus_from_curve(s.samples, M_PI * sc.R * sc.R, sc.L);
       j["source"]            = "fit of force_displacement, 20-60 % of the peak";
@@ -227,7 +227,7 @@ CalibrationResponse evaluate(const CalibrationOptions& o,
   for (std::size_t i = 0; i < runs.size(); ++i)
     if (!runs[i].modulus)
     {
-      r.peak_forces.push_back(out.at(i).at("peak_force_N").get<double>());
+      r.peak_forces.push_back(out.at(i).at(dem_run::key::peak_force).get<double>());
       r.peak_force += r.peak_forces.back() / o.seeds;
     }
     else
@@ -251,10 +251,10 @@ CalibrationResult calibrate(const CalibrationOptions& o)
   if ((t.youngs_modulus > 0 || t.poisson_ratio > 0) && o.modulus_scene.empty())
     throw InputError("calibration: a modulus or Poisson's ratio target needs the modulus scene");
   if (t.poisson_ratio >= 0.5)
-    throw InputError("calibration: Poisson's ratio target " + num(t.poisson_ratio) +
+    throw InputError("calibration: Poisson's ratio target " + format_g(t.poisson_ratio, 9) +
                      " (valid range (0, 0.5))");
   if (!(o.tolerance > 0 && o.tolerance < 1))
-    throw InputError("calibration: tolerance " + num(o.tolerance) + " (valid range (0, 1))");
+    throw InputError("calibration: tolerance " + format_g(o.tolerance, 9) + " (valid range (0, 1))");
   if (o.seeds < 1 || o.seeds > 1000)
     throw InputError("calibration: seeds " + std::to_string(o.seeds) + " (valid range [1, 1000])");
   if (o.max_iterations < 1 || o.max_iterations > 100)
@@ -343,9 +343,9 @@ CalibrationResult calibrate(const CalibrationOptions& o)
     const auto& L = res.iterations.back();
     throw CalibrationError(
         "calibration did not converge in " + std::to_string(o.max_iterations) +
-        " iterations (tolerance " + num(100 * o.tolerance) + " %): last errors P_max " +
-        num(100 * L.error_peak_force) + " %, E " + num(100 * L.error_modulus) + " %, nu " +
-        num(100 * L.error_poisson) + " %; see " + o.out_dir + "/calibration.csv");
+        " iterations (tolerance " + format_g(100 * o.tolerance, 9) + " %): last errors P_max " +
+        format_g(100 * L.error_peak_force, 9) + " %, E " + format_g(100 * L.error_modulus, 9) + " %, nu " +
+        format_g(100 * L.error_poisson, 9) + " %; see " + o.out_dir + "/calibration.csv");
   }
   if (!o.primary)
     return res;

@@ -4,7 +4,7 @@
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/dem/scene.hpp"
 
-#include "calibration_format.hpp"
+#include "ccnbd/core/format.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -14,7 +14,6 @@ namespace ccnbd::dem
 {
 namespace
 {
-using detail::num;
 
 std::string pct(double v)
 {
@@ -94,7 +93,7 @@ namespace
 // A parameter's value as a scene identity records it.
 std::string identity_value(const ParameterSet::Entry& e)
 {
-  return e.kind == ParameterSet::Kind::text ? e.text : num(e.number);
+  return e.kind == ParameterSet::Kind::text ? e.text : format_g(e.number, 9);
 }
 } // namespace
 
@@ -120,7 +119,7 @@ std::string CalibratedMaterial::scene_overrides() const
   std::string particle = "[particle]\n", bond = "[bond]\n";
   for (const auto& [k, v] : values)
     (k.rfind("bond.", 0) == 0 ? bond : particle) +=
-        k.substr(k.find('.') + 1) + " = " + num(v) + "   # calibrated: " + path + "\n";
+        k.substr(k.find('.') + 1) + " = " + format_g(v, 9) + "   # calibrated: " + path + "\n";
   return "\n# The calibrated material " + path + "\n" + particle + bond;
 }
 
@@ -134,21 +133,21 @@ std::string calibrated_material_text(const CalibrationOptions& o, const Calibrat
      << "# below (its particle sizes, packing, load model and time step): `ccnbd report` refuses it\n"
      << "# for any other scene.\n#\n# command: " << o.command_line << "\n#\n# targets:";
   if (t.peak_force > 0)
-    os << " P_max " << num(t.peak_force) << " N (" << o.strength_scene << ", mean of " << o.seeds
+    os << " P_max " << format_g(t.peak_force, 9) << " N (" << o.strength_scene << ", mean of " << o.seeds
        << " seed" << (o.seeds > 1 ? "s" : "") << ")";
   if (t.youngs_modulus > 0)
-    os << ", E " << num(t.youngs_modulus / 1e9) << " GPa";
+    os << ", E " << format_g(t.youngs_modulus / 1e9, 9) << " GPa";
   if (t.poisson_ratio > 0)
-    os << ", nu " << num(t.poisson_ratio);
-  os << " (" << o.modulus_scene << "); tolerance " << num(100 * o.tolerance) << " %\n#\n"
+    os << ", nu " << format_g(t.poisson_ratio, 9);
+  os << " (" << o.modulus_scene << "); tolerance " << format_g(100 * o.tolerance, 9) << " %\n#\n"
      << "# iteration, strength factor, modulus factor, stiffness-ratio factor, P_max [N] (residual),"
      << " E [GPa] (residual), nu (residual)\n";
   for (const auto& it : r.iterations)
-    os << "#   " << it.iteration << ", " << num(it.factors.strength) << ", "
-       << num(it.factors.modulus) << ", " << num(it.factors.ratio) << ", "
-       << num(it.response.peak_force) << " (" << pct(it.error_peak_force) << "), "
-       << num(it.response.youngs_modulus / 1e9) << " (" << pct(it.error_modulus) << "), "
-       << num(it.response.poisson_ratio) << " (" << pct(it.error_poisson) << ")\n";
+    os << "#   " << it.iteration << ", " << format_g(it.factors.strength, 9) << ", "
+       << format_g(it.factors.modulus, 9) << ", " << format_g(it.factors.ratio, 9) << ", "
+       << format_g(it.response.peak_force, 9) << " (" << pct(it.error_peak_force) << "), "
+       << format_g(it.response.youngs_modulus / 1e9, 9) << " (" << pct(it.error_modulus) << "), "
+       << format_g(it.response.poisson_ratio, 9) << " (" << pct(it.error_poisson) << ")\n";
   os << "\n[calibration]\n"
      << "strength_scene = \"" << o.strength_scene << "\"\n"
      << "strength_scene_identity = \""
@@ -157,16 +156,16 @@ std::string calibrated_material_text(const CalibrationOptions& o, const Calibrat
      << "modulus_scene_identity = \""
      << (o.modulus_scene.empty() ? "" : join_identity(scene_identity(o.modulus_scene))) << "\"\n"
      << "command = \"" << o.command_line << "\"\n"
-     << "target_peak_force = " << num(t.peak_force) << "\n"
-     << "reached_peak_force = " << num(L.response.peak_force) << "\n"
-     << "error_peak_force = " << num(L.error_peak_force) << "\n"
-     << "target_youngs_modulus = " << num(t.youngs_modulus) << "\n"
-     << "reached_youngs_modulus = " << num(L.response.youngs_modulus) << "\n"
-     << "error_youngs_modulus = " << num(L.error_modulus) << "\n"
-     << "target_poisson_ratio = " << num(t.poisson_ratio) << "\n"
-     << "reached_poisson_ratio = " << num(L.response.poisson_ratio) << "\n"
-     << "error_poisson_ratio = " << num(L.error_poisson) << "\n"
-     << "tolerance = " << num(o.tolerance) << "\n"
+     << "target_peak_force = " << format_g(t.peak_force, 9) << "\n"
+     << "reached_peak_force = " << format_g(L.response.peak_force, 9) << "\n"
+     << "error_peak_force = " << format_g(L.error_peak_force, 9) << "\n"
+     << "target_youngs_modulus = " << format_g(t.youngs_modulus, 9) << "\n"
+     << "reached_youngs_modulus = " << format_g(L.response.youngs_modulus, 9) << "\n"
+     << "error_youngs_modulus = " << format_g(L.error_modulus, 9) << "\n"
+     << "target_poisson_ratio = " << format_g(t.poisson_ratio, 9) << "\n"
+     << "reached_poisson_ratio = " << format_g(L.response.poisson_ratio, 9) << "\n"
+     << "error_poisson_ratio = " << format_g(L.error_poisson, 9) << "\n"
+     << "tolerance = " << format_g(o.tolerance, 9) << "\n"
      << "iterations = " << r.iterations.size() << "\n"
      << "seeds_strength = " << o.seeds << "\n";
   for (const auto& [key, path] :
@@ -190,7 +189,7 @@ std::string calibrated_material_text(const CalibrationOptions& o, const Calibrat
     os << "\n[" << sec << "]\n";
     for (const auto& k : calibrated_keys())
       if (k.rfind(std::string(sec) + ".", 0) == 0)
-        os << k.substr(k.find('.') + 1) << " = " << num(cal.real(k)) << "\n";
+        os << k.substr(k.find('.') + 1) << " = " << format_g(cal.real(k), 9) << "\n";
   }
   return os.str();
 }

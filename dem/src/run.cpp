@@ -1,3 +1,4 @@
+#include "ccnbd/core/dem_run_contract.hpp"
 #include "ccnbd/core/hash.hpp"
 #include "ccnbd/dem/run.hpp"
 
@@ -360,48 +361,45 @@ nlohmann::json write_snapshots(Simulation&                replay,
 }
 } // namespace
 
-RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
+namespace
 {
-  if (opt.out_dir.empty())
-    throw InputError("dem run: --out DIR is required");
-  const auto          t_start = std::chrono::steady_clock::now();
-  const Scene         scene   = read_scene(scene_path);
-  const ParameterSet& p       = scene.params;
-  const std::uint64_t hash    = fnv1a64(p.to_string());
-  log::info("dem: packing " + scene.shape + " specimen (seed " +
-            std::to_string(p.integer("scene.seed")) + ")");
-  Specimen3D       sp      = build_specimen(scene, opt.threads);
-  const auto       t_built = std::chrono::steady_clock::now();
-  log::info("dem: " + std::to_string(sp.particles.size()) + " particles, " +
-            std::to_string(sp.bonds.size()) + " bonds, solid fraction " + g(sp.solid_fraction) +
-            ", coordination " + g(sp.coordination) + ", dt " + g(sp.options.dt) + " s");
-  // The stores move into the simulation (a second copy was a quarter of the paper scene's
-  // memory, docs/dem-speed.md); sp keeps the platens, options and packing statistics.
-  Simulation          sim(std::move(sp.particles), std::move(sp.bonds), sp.contact, sp.options,
-                          sp.platens);
-  std::vector<Sample> samples;
-  const fs::path      out(opt.out_dir);
-  const fs::path      ckdir = out / "checkpoints";
-  if (!opt.resume.empty())
-  {
-    read_checkpoint(opt.resume, hash, sim, samples);
-    log::info("dem: resumed at step " + std::to_string(sim.steps()));
-  }
-  else
-    write_checkpoint((ckdir / checkpoint_name(0)).string(), hash, sim, samples);
+/// The stop and the time split of the loading loop.
+struct LoopResult
+{
+  std::string stop_reason = "max_steps";
+  long        first_step  = 0; ///< the step the loop started at (after a resume: > 0)
+  double      loop_s = 0, loop_cpu_s = 0;
+};
 
-  const long   max_steps    = opt.max_steps >= 0 ? opt.max_steps : p.integer("run.max_steps");
-  const long   sample_every = p.integer("run.sample_interval");
-  const long   ck_every     = p.integer("run.checkpoint_interval");
-  const double stop_frac    = p.real("run.stop_force_fraction");
-  const bool   snapshots_on = p.text("run.snapshots") == "yes";
-  const long   rp_every     = p.integer("run.snapshot_checkpoint_interval");
-  const fs::path rpdir      = ckdir / "replay";
-  double       peak         = 0;
+/// The run folder's paths (core/dem_run_contract.hpp).
+struct RunPaths
+{
+  fs::path out, ckdir, rpdir;
+};
+
+// Loading (docs/dem-model.md Sect. 6 and Eq. 18): steps until run.max_steps or until the force
+// falls below run.stop_force_fraction of the peak after bonds broke; a sample every
+// run.sample_interval steps, a checkpoint every run.checkpoint_interval, replay checkpoints for
+// the snapshots in between.
+LoopResult load_until_stop(Simulation&          sim,
+                           const Scene&         scene,
+                           const RunOptions&    opt,
+                           const RunPaths&      paths,
+                           std::uint64_t        hash,
+                           std::vector<Sample>& samples)
+{
+  const ParameterSet& p            = scene.params;
+  const long          max_steps    = opt.max_steps >= 0 ? opt.max_steps : p.integer("run.max_steps");
+  const long          sample_every = p.integer("run.sample_interval");
+  const long          ck_every     = p.integer("run.checkpoint_interval");
+  const double        stop_frac    = p.real("run.stop_force_fraction");
+  const bool          snapshots_on = p.text("run.snapshots") == "yes";
+  const long          rp_every     = p.integer("run.snapshot_checkpoint_interval");
+  double              peak         = 0;
   for (const auto& s : samples)
     peak = std::max(peak, s.force);
-  std::string   stop_reason = "max_steps";
-  const long    first_step  = sim.steps();
+  LoopResult    res;
+  res.first_step = sim.steps();
   log::Progress progress("dem", max_steps);
   auto          record = [&]
   {
@@ -414,7 +412,7 @@ RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
     s.force_right  = sim.platen_force_right();
     s.books        = sim.books();
     s.broken       = sim.broken_bonds();
-    if (scene.shape == "ucs")
+    if (scene.shape == SceneShape::ucs)
       ucs_gauges(sim.particles(), scene.R, scene.L, scene.material.radius_max, s);
     samples.push_back(s);
     peak = std::max(peak, s.force);
@@ -430,14 +428,14 @@ RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
       record();
       if (peak > 0 && sim.broken_bonds() > 0 && samples.back().force < stop_frac * peak)
       {
-        stop_reason = "post-peak force below run.stop_force_fraction of the peak";
+        res.stop_reason = "post-peak force below run.stop_force_fraction of the peak";
         break;
       }
     }
     if (sim.steps() % ck_every == 0)
-      write_checkpoint((ckdir / checkpoint_name(sim.steps())).string(), hash, sim, samples);
+      write_checkpoint((paths.ckdir / checkpoint_name(sim.steps())).string(), hash, sim, samples);
     else if (snapshots_on && sim.steps() % rp_every == 0)
-      write_replay_checkpoint(rpdir, hash, sim, samples, peak, replay_state);
+      write_replay_checkpoint(paths.rpdir, hash, sim, samples, peak, replay_state);
     progress.update(sim.steps());
   }
   progress.finish();
@@ -447,64 +445,75 @@ RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
     log::info("dem: " + std::to_string(sim.ejected_particles()) +
               " particles removed as loose fragments, E_ejected = " +
               std::to_string(sim.books().ejected) + " J (docs/dem-model.md, Loose fragments)");
-  const double loop_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_loop).count();
-  const double loop_cpu_s = static_cast<double>(std::clock() - c_loop) / CLOCKS_PER_SEC;
-  write_checkpoint((ckdir / checkpoint_name(sim.steps())).string(), hash, sim, samples);
+  res.loop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_loop).count();
+  res.loop_cpu_s = static_cast<double>(std::clock() - c_loop) / CLOCKS_PER_SEC;
+  write_checkpoint((paths.ckdir / checkpoint_name(sim.steps())).string(), hash, sim, samples);
+  return res;
+}
 
-  // Results.
-  write_file_atomic((out / "used_parameters.toml").string(), p.to_string());
-  write_file_atomic((out / "force_displacement.csv").string(),
+// The histories of the run folder (core/dem_run_contract.hpp): the scene as run, the force-
+// displacement curve, the energy books (Eqs. 4-8) and the AE catalogue.
+void write_histories(const fs::path&              out,
+                     const ParameterSet&          p,
+                     const std::vector<Sample>&   samples,
+                     const std::vector<AeEvent>&  events)
+{
+  write_file_atomic((out / dem_run::used_parameters).string(), p.to_string());
+  write_file_atomic((out / dem_run::force_displacement_csv).string(),
                     [&](std::ostream& os)
                     {
-                      os << std::setprecision(12)
-                         << "step,time_s,displacement_m,force_N,force_left_N,force_right_N,lateral_strain,"
-              "axial_gauge_strain\n";
+                      os << std::setprecision(12) << dem_run::force_displacement_header;
                       for (const auto& s : samples)
                         os << s.step << ',' << s.time << ',' << s.displacement << ',' << s.force
                            << ',' << s.force_left << ',' << s.force_right << ','
                            << s.lateral_strain << ',' << s.gauge_strain << '\n';
                     });
   write_file_atomic(
-      (out / "energy.csv").string(),
+      (out / dem_run::energy_csv).string(),
       [&](std::ostream& os)
       {
-        os << std::setprecision(12)
-           << "step,displacement_m,force_N,E_w_J,E_c_J,E_b_J,E_k_J,E_f_J,E_d_J,E_broken_J,E_ejected_J,E_s_J,"
-              "imbalance_J,broken_bonds\n";
+        os << std::setprecision(12) << dem_run::energy_header;
         for (const auto& s : samples)
         {
           const auto& b = s.books;
           os << s.step << ',' << s.displacement << ',' << s.force << ',' << b.work << ','
              << b.contact << ',' << b.bond << ',' << b.kinetic << ',' << b.friction << ','
-             << b.damping << ',' << b.broken << ',' << b.ejected << ',' << b.fracture() << ',' << b.imbalance() << ','
-             << s.broken << '\n';
+             << b.damping << ',' << b.broken << ',' << b.ejected << ',' << b.fracture() << ','
+             << b.imbalance() << ',' << s.broken << '\n';
         }
       });
-  const auto& events = sim.events();
   write_file_atomic(
-      (out / "ae_events.csv").string(),
+      (out / dem_run::ae_events_csv).string(),
       [&](std::ostream& os)
       {
-        os << std::setprecision(12)
-           << "step,time_s,displacement_m,force_N,x_m,y_m,z_m,mode,energy_J,id_i,id_j\n";
+        os << std::setprecision(12) << dem_run::ae_events_header;
         for (const auto& e : events)
           os << e.step << ',' << e.time << ',' << e.displacement << ',' << e.force << ','
              << e.position.x << ',' << e.position.y << ',' << e.position.z << ','
              << (e.mode == 1 ? "tensile" : "shear") << ',' << e.energy << ',' << e.id_i << ','
              << e.id_j << '\n';
       });
+}
 
-  // Peak, energy closure, AE near the crack plane at the peak.
+std::size_t peak_index(const std::vector<Sample>& samples)
+{
   std::size_t ipk = 0;
   for (std::size_t k = 0; k < samples.size(); ++k)
     if (samples[k].force > samples[ipk].force)
       ipk = k;
-  const Sample& pk      = samples[ipk];
-  // The ligament band: |y| <= 3 r_max about the crack plane y = 0 (docs/dem-model.md Sect. 9);
-  // "near the platens": bond midpoint within 4 r_max of a platen's starting plane (crushing).
+  return ipk;
+}
+
+// AE near the crack plane at the peak: the ligament band |y| <= 3 r_max about y = 0
+// (docs/dem-model.md Sect. 9); "near the platens": within 4 r_max of a platen's starting plane
+// (crushing).
+nlohmann::json ae_summary(const std::vector<AeEvent>& events,
+                          const Sample&               pk,
+                          const Scene&                scene,
+                          const Platens&              platens0)
+{
   const double band    = 3 * scene.material.radius_max;
-  const double x_left0 = sp.platens.x_left, x_right0 = sp.platens.x_right;
+  const double x_left0 = platens0.x_left, x_right0 = platens0.x_right;
   long         at_peak = 0, in_band = 0, near_platens = 0;
   for (const auto& e : events)
     if (e.step <= pk.step)
@@ -514,100 +523,103 @@ RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
       near_platens += std::min(e.position.x - x_left0, x_right0 - e.position.x) <=
                       4 * scene.material.radius_max;
     }
-  // UCS: Young's modulus from the pre-peak slope of axial stress (force over the cylinder's
-  // cross-section) over the gauge axial strain, and Poisson's ratio from the slope of lateral
-  // over gauge axial strain, both fitted between 10 % and 50 % of the peak before the peak; the
-  // modulus from the platen approach over the length (end effects included) is reported too
-  // (docs/dem-model.md Sect. 9).
-  double youngs = 0, poisson = 0, youngs_platen = 0;
-  if (scene.shape == "ucs")
-  {
-    std::vector<double> ea, ep, sa, el;
-    const double        area = M_PI * scene.R * scene.R;
-    for (std::size_t k = 0; k <= ipk; ++k)
-      if (samples[k].force >= 0.1 * pk.force && samples[k].force <= 0.5 * pk.force)
-      {
-        ea.push_back(samples[k].gauge_strain);
-        ep.push_back(samples[k].displacement / scene.L);
-        sa.push_back(samples[k].force / area);
-        el.push_back(samples[k].lateral_strain);
-      }
-    if (ea.size() >= 3)
+  return {{"events", events.size()},
+          {"events_up_to_peak", at_peak},
+          {"band_half_width_m", band},
+          {"fraction_in_band_at_peak", at_peak ? static_cast<double>(in_band) / at_peak : 0.0},
+          {"fraction_near_platens_at_peak",
+           at_peak ? static_cast<double>(near_platens) / at_peak : 0.0}};
+}
+
+// UCS: Young's modulus from the pre-peak slope of axial stress (force over the cylinder's
+// cross-section) over the gauge axial strain, and Poisson's ratio from the slope of lateral
+// over gauge axial strain, both fitted between 10 % and 50 % of the peak before the peak; the
+// modulus from the platen approach over the length (end effects included) is reported too
+// (docs/dem-model.md Sect. 9).
+void add_ucs_moduli(nlohmann::json& j, const std::vector<Sample>& samples, std::size_t ipk,
+                    const Scene& scene)
+{
+  const Sample& pk     = samples[ipk];
+  double        youngs = 0, poisson = 0, youngs_platen = 0;
+  std::vector<double> ea, ep, sa, el;
+  const double        area = M_PI * scene.R * scene.R;
+  for (std::size_t k = 0; k <= ipk; ++k)
+    if (samples[k].force >= 0.1 * pk.force && samples[k].force <= 0.5 * pk.force)
     {
-      youngs        = slope(ea, sa);
-      poisson       = slope(ea, el);
-      youngs_platen = slope(ep, sa);
+      ea.push_back(samples[k].gauge_strain);
+      ep.push_back(samples[k].displacement / scene.L);
+      sa.push_back(samples[k].force / area);
+      el.push_back(samples[k].lateral_strain);
     }
+  if (ea.size() >= 3)
+  {
+    youngs        = slope(ea, sa);
+    poisson       = slope(ea, el);
+    youngs_platen = slope(ep, sa);
   }
+  j["youngs_modulus_Pa"]        = youngs;
+  j["poisson_ratio"]            = poisson;
+  j["youngs_modulus_platen_Pa"] = youngs_platen;
+  j["peak_stress_Pa"]           = pk.force / (M_PI * scene.R * scene.R);
+}
+
+// The energy books at the end (Eqs. 4-8) and their worst imbalance over the run (rows after
+// 1 % of the final boundary work).
+nlohmann::json energy_summary(const std::vector<Sample>& samples)
+{
   const EnergyBooks& fb    = samples.back().books;
   double             worst = 0;
   for (const auto& s : samples)
     if (s.books.work > 0.01 * fb.work)
       worst = std::max(worst, std::fabs(s.books.imbalance()) / s.books.work);
+  return {{"E_w_J", fb.work},
+          {"E_c_J", fb.contact},
+          {"E_b_J", fb.bond},
+          {"E_k_J", fb.kinetic},
+          {"E_f_J", fb.friction},
+          {"E_d_J", fb.damping},
+          {"E_broken_J", fb.broken},
+          {"E_ejected_J", fb.ejected},
+          {"E_s_J", fb.fracture()},
+          {"imbalance_over_E_w_final", fb.work > 0 ? std::fabs(fb.imbalance()) / fb.work : 0.0},
+          {"imbalance_over_E_w_worst", worst}};
+}
 
-  const long     run_steps = sim.steps() - first_step;
-  nlohmann::json j;
-  j["scene"]                  = scene_path;
-  j["shape"]                  = scene.shape;
-  j["specimen"]               = scene.specimen_name;
-  j["seed"]                   = p.integer("scene.seed");
-  j["threads"]                = opt.threads;
-  j["peak_force_N"]           = pk.force;
-  j["displacement_at_peak_m"] = pk.displacement;
-  j["step_at_peak"]           = pk.step;
-  j["particles"]              = sim.particles().size();
-  j["bonds"]                  = sim.bonds().size();
-  j["broken_bonds"]           = sim.broken_bonds();
-  j["steps"]                  = sim.steps();
-  j["time_step_s"]            = sim.dt();
-  j["critical_time_step_s"]   = sp.dt_critical;
-  j["safety_factor"]          = sp.options.safety_factor;
-  j["density_scaling"]        = {{"quantile", sp.density_scaling.quantile},
-                                 {"scaled_particles", sp.density_scaling.scaled_particles},
-                                 {"max_inertia_factor", sp.density_scaling.max_factor},
-                                 {"added_mass_fraction", sp.density_scaling.added_mass_fraction},
-                                 {"critical_time_step_unscaled_s", sp.density_scaling.dt_unscaled}};
-  j["stop_reason"]            = stop_reason;
-  j["packing"]                = {{"solid_fraction_packed", sp.packing.solid_fraction},
-                                 {"solid_fraction", sp.solid_fraction},
-                                 {"porosity", sp.porosity},
-                                 {"coordination_number", sp.coordination},
-                                 {"max_overlap_over_rmin", sp.packing.max_overlap},
-                                 {"relaxation_iterations", sp.packing.iterations},
-                                 {"removed_in_kerf", sp.removed_kerf},
-                                 {"removed_for_flats", sp.removed_flats},
-                                 {"removed_loose", sp.removed_loose},
-                                 {"unbreakable_bonds", sp.unbreakable_bonds}};
-  if (scene.shape == "ucs")
-  {
-    j["youngs_modulus_Pa"]        = youngs;
-    j["poisson_ratio"]            = poisson;
-    j["youngs_modulus_platen_Pa"] = youngs_platen;
-    j["peak_stress_Pa"]    = pk.force / (M_PI * scene.R * scene.R);
-  }
-  j["energy"]                 = {
-                      {"E_w_J", fb.work},
-                      {"E_c_J", fb.contact},
-                      {"E_b_J", fb.bond},
-                      {"E_k_J", fb.kinetic},
-                      {"E_f_J", fb.friction},
-                      {"E_d_J", fb.damping},
-                      {"E_broken_J", fb.broken},
-                      {"E_ejected_J", fb.ejected},
-                      {"E_s_J", fb.fracture()},
-                      {"imbalance_over_E_w_final", fb.work > 0 ? std::fabs(fb.imbalance()) / fb.work : 0.0},
-                      {"imbalance_over_E_w_worst", worst}};
-  j["ae"]        = {{"events", events.size()},
-                    {"events_up_to_peak", at_peak},
-                    {"band_half_width_m", band},
-                    {"fraction_in_band_at_peak", at_peak ? static_cast<double>(in_band) / at_peak : 0.0},
-                    {"fraction_near_platens_at_peak",
-                     at_peak ? static_cast<double>(near_platens) / at_peak : 0.0}};
-  j["ejected_particles"] = sim.ejected_particles();
-  // A peak at the first breaks is no fracture peak: the force fell before the crack ran (a
-  // dynamic overshoot relaxing, measured with platen.elastic_speed_factor = 8 and twice the
-  // speed at level 1, docs/dem-model.md Sect. 10). Genuine peaks come at 1.6-2 times the
-  // force of the first break.
+// The specimen as packed and the simulation's step (docs/dem-model.md Sects. 3 and 10).
+void add_specimen_summary(nlohmann::json& j, const Specimen3D& sp)
+{
+  j[dem_run::key::critical_time_step] = sp.dt_critical;
+  j["safety_factor"]                  = sp.options.safety_factor;
+  j["density_scaling"] = {{"quantile", sp.density_scaling.quantile},
+                          {"scaled_particles", sp.density_scaling.scaled_particles},
+                          {"max_inertia_factor", sp.density_scaling.max_factor},
+                          {"added_mass_fraction", sp.density_scaling.added_mass_fraction},
+                          {"critical_time_step_unscaled_s", sp.density_scaling.dt_unscaled}};
+  j[dem_run::key::packing] = {{"solid_fraction_packed", sp.packing.solid_fraction},
+                              {"solid_fraction", sp.solid_fraction},
+                              {"porosity", sp.porosity},
+                              {"coordination_number", sp.coordination},
+                              {"max_overlap_over_rmin", sp.packing.max_overlap},
+                              {"relaxation_iterations", sp.packing.iterations},
+                              {"removed_in_kerf", sp.removed_kerf},
+                              {"removed_for_flats", sp.removed_flats},
+                              {"removed_loose", sp.removed_loose},
+                              {"unbreakable_bonds", sp.unbreakable_bonds}};
+}
+
+// A peak at the first breaks is no fracture peak: the force fell before the crack ran (a
+// dynamic overshoot relaxing, measured with platen.elastic_speed_factor = 8 and twice the speed
+// at level 1, docs/dem-model.md Sect. 10). Genuine peaks come at 1.6-2 times the force of the
+// first break. Platen control (Eq. 18a): the mean speed of each platen over the run is below the
+// set speed where the servo slowed it.
+void add_platen_summary(nlohmann::json&             j,
+                        const Simulation&           sim,
+                        const Specimen3D&           sp,
+                        const ParameterSet&         p,
+                        const std::vector<AeEvent>& events,
+                        const Sample&               pk,
+                        const std::string&          stop_reason)
+{
   const double first_break_force = events.empty() ? 0.0 : events.front().force;
   const bool   peak_at_first_break =
       stop_reason != "max_steps" && !events.empty() && first_break_force > 0.9 * pk.force;
@@ -617,8 +629,6 @@ RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
                  g(first_break_force) +
                  " N): the force fell before the crack ran, a dynamic overshoot, not a fracture "
                  "peak; lower platen.elastic_speed_factor or the platen speed");
-  // Platen control (docs/dem-model.md Eq. 18a): the mean speed of each platen over the run is
-  // below the set speed where the servo slowed it.
   j["platen"] = {{"servo", p.text("platen.servo")},
                  {"servo_ratio", p.real("platen.servo_ratio")},
                  {"set_speed_m_per_s", sp.platens.step_displacement / sim.dt()},
@@ -630,23 +640,98 @@ RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
                   sim.time() > 0 ? 0.5 * sim.platen_displacement() / sim.time() : 0.0},
                  {"mean_speed_to_peak_m_per_s",
                   pk.time > 0 ? 0.5 * pk.displacement / pk.time : 0.0}};
+}
+} // namespace
+
+// `ccnbd dem run` (docs/dem-model.md): the scene, its packing and simulation, loading to the
+// stop, the histories, the summary, then the snapshots by replay.
+RunResult run_scene(const std::string& scene_path, const RunOptions& opt)
+{
+  if (opt.out_dir.empty())
+    throw InputError("dem run: --out DIR is required");
+  // 1. The scene and its specimen: packing, bonds, platens (Sects. 3-6).
+  const auto          t_start = std::chrono::steady_clock::now();
+  const Scene         scene   = read_scene(scene_path);
+  const ParameterSet& p       = scene.params;
+  const std::uint64_t hash    = fnv1a64(p.to_string());
+  log::info("dem: packing " + to_string(scene.shape) + " specimen (seed " +
+            std::to_string(p.integer("scene.seed")) + ")");
+  Specimen3D       sp      = build_specimen(scene, opt.threads);
+  const auto       t_built = std::chrono::steady_clock::now();
+  log::info("dem: " + std::to_string(sp.particles.size()) + " particles, " +
+            std::to_string(sp.bonds.size()) + " bonds, solid fraction " + g(sp.solid_fraction) +
+            ", coordination " + g(sp.coordination) + ", dt " + g(sp.options.dt) + " s");
+  // The stores move into the simulation (a second copy was a quarter of the paper scene's
+  // memory, docs/dem-speed.md); sp keeps the platens, options and packing statistics.
+  Simulation sim(std::move(sp.particles), std::move(sp.bonds), sp.contact, sp.options, sp.platens);
+
+  // 2. A resume from a checkpoint, or checkpoint 0.
+  std::vector<Sample> samples;
+  RunPaths            paths;
+  paths.out   = opt.out_dir;
+  paths.ckdir = paths.out / dem_run::checkpoints_dir;
+  paths.rpdir = paths.ckdir / "replay";
+  if (!opt.resume.empty())
+  {
+    read_checkpoint(opt.resume, hash, sim, samples);
+    log::info("dem: resumed at step " + std::to_string(sim.steps()));
+  }
+  else
+    write_checkpoint((paths.ckdir / checkpoint_name(0)).string(), hash, sim, samples);
+
+  // 3. Loading to the stop, and the histories.
+  const LoopResult loop = load_until_stop(sim, scene, opt, paths, hash, samples);
+  write_histories(paths.out, p, samples, sim.events());
+
+  // 4. The summary: peak, energy closure, AE near the crack plane at the peak.
+  const auto&       events = sim.events();
+  const std::size_t ipk    = peak_index(samples);
+  const Sample&     pk     = samples[ipk];
+  const long        run_steps = sim.steps() - loop.first_step;
+  nlohmann::json    j;
+  j["scene"]                            = scene_path;
+  j["shape"]                            = to_string(scene.shape);
+  j["specimen"]                         = scene.specimen_name;
+  j["seed"]                             = p.integer("scene.seed");
+  j["threads"]                          = opt.threads;
+  j[dem_run::key::peak_force]           = pk.force;
+  j[dem_run::key::displacement_at_peak] = pk.displacement;
+  j["step_at_peak"]                     = pk.step;
+  j["particles"]                        = sim.particles().size();
+  j["bonds"]                            = sim.bonds().size();
+  j["broken_bonds"]                     = sim.broken_bonds();
+  j["steps"]                            = sim.steps();
+  j[dem_run::key::time_step]            = sim.dt();
+  j["stop_reason"]                      = loop.stop_reason;
+  add_specimen_summary(j, sp);
+  if (scene.shape == SceneShape::ucs)
+    add_ucs_moduli(j, samples, ipk, scene);
+  j["energy"]            = energy_summary(samples);
+  j["ae"]                = ae_summary(events, pk, scene, sp.platens);
+  j["ejected_particles"] = sim.ejected_particles();
+  add_platen_summary(j, sim, sp, p, events, pk, loop.stop_reason);
+
+  // 5. The snapshots by replay (Sect. 9), the timings, summary.json.
   RunResult r;
   r.events = events; // a copy: the replay below reuses sim
   if (p.text("run.snapshots") == "yes")
-    j["snapshots"] = write_snapshots(sim, samples, ipk, hash, out, ckdir, rpdir);
+    j["snapshots"] = write_snapshots(sim, samples, ipk, hash, paths.out, paths.ckdir, paths.rpdir);
   else
     j["snapshots"] = nlohmann::json::array();
-  fs::remove_all(rpdir); // replay checkpoints serve the snapshots only (a resume uses checkpoints/)
+  fs::remove_all(paths.rpdir); // replay checkpoints serve the snapshots only (a resume uses checkpoints/)
   j["wall_seconds"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   j["build_seconds"] = std::chrono::duration<double>(t_built - t_start).count();
-  j["loop_seconds"]  = loop_s;
+  j["loop_seconds"]  = loop.loop_s;
   j["particle_steps_per_second"] =
-      loop_s > 0 ? static_cast<double>(run_steps) * sim.particles().size() / loop_s : 0.0;
-  j["loop_cpu_seconds"] = loop_cpu_s; // all threads together
+      loop.loop_s > 0 ? static_cast<double>(run_steps) * sim.particles().size() / loop.loop_s
+                      : 0.0;
+  j["loop_cpu_seconds"] = loop.loop_cpu_s; // all threads together
   j["particle_steps_per_cpu_second"] =
-      loop_cpu_s > 0 ? static_cast<double>(run_steps) * sim.particles().size() / loop_cpu_s : 0.0;
-  write_json_summary((out / "summary.json").string(), j, opt.command_line);
+      loop.loop_cpu_s > 0
+          ? static_cast<double>(run_steps) * sim.particles().size() / loop.loop_cpu_s
+          : 0.0;
+  write_json_summary((paths.out / dem_run::summary_json).string(), j, opt.command_line);
   r.samples = std::move(samples);
   r.summary = j;
   return r;

@@ -1,5 +1,6 @@
 #include "ccnbd/dem/scene.hpp"
 
+#include "ccnbd/core/format.hpp"
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/log.hpp"
 #include "ccnbd/core/specimen.hpp"
@@ -212,13 +213,6 @@ ParameterSet scene_parameters()
 
 namespace
 {
-std::string num(double v)
-{
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
 std::uint64_t spread_bits(std::uint64_t v) // 21 bits -> every third bit of 63
 {
   v &= 0x1fffff;
@@ -276,18 +270,32 @@ double jaw_radius(const ParameterSet& p, const Scene& scene)
     return 0;
   const std::string key = "platen.jaw_radius_ratio";
   if (ratio <= 1)
-    throw InputError(scene.path + ": key '" + key + "': value " + num(ratio) +
+    throw InputError(scene.path + ": key '" + key + "': value " + format_g(ratio, 6) +
                      " must exceed 1 (the jaws hold the disc: valid 0 or (1, 100])");
-  if (scene.shape == "ucs")
-    throw InputError(scene.path + ": key '" + key + "': value " + num(ratio) +
+  if (scene.shape == SceneShape::ucs)
+    throw InputError(scene.path + ": key '" + key + "': value " + format_g(ratio, 6) +
                      " needs a disc (scene.shape = ucs loads flat ends; valid 0 here)");
   if (p.real("platen.flat_width") > 0)
-    throw InputError(scene.path + ": key '" + key + "': value " + num(ratio) +
-                     " with platen.flat_width = " + num(p.real("platen.flat_width")) +
+    throw InputError(scene.path + ": key '" + key + "': value " + format_g(ratio, 6) +
+                     " with platen.flat_width = " + format_g(p.real("platen.flat_width"), 6) +
                      ": jaws load the round disc (valid 0 with flats)");
   return ratio * scene.R;
 }
 } // namespace
+
+std::string to_string(SceneShape s)
+{
+  switch (s)
+  {
+  case SceneShape::ccnbd:
+    return "ccnbd";
+  case SceneShape::brazilian:
+    return "brazilian";
+  case SceneShape::ucs:
+    break;
+  }
+  return "ucs";
+}
 
 Scene read_scene(const std::string& path)
 {
@@ -298,35 +306,32 @@ Scene read_scene(const std::string& path)
   const ParameterSet& p = s.params;
   s.material            = material_from(p);
   if (s.material.radius_min > s.material.radius_max)
-    throw InputError(path + ": key 'particle.radius_min': value " + num(s.material.radius_min) +
-                     " exceeds particle.radius_max = " + num(s.material.radius_max) +
+    throw InputError(path + ": key 'particle.radius_min': value " + format_g(s.material.radius_min, 6) +
+                     " exceeds particle.radius_max = " + format_g(s.material.radius_max, 6) +
                      " (valid range (0, radius_max] m)");
-  s.shape = p.text("scene.shape");
+  const std::string shape = p.text("scene.shape"); // one of the declared choices
+  s.shape = shape == "ucs" ? SceneShape::ucs : shape == "brazilian" ? SceneShape::brazilian
+                                                                    : SceneShape::ccnbd;
   s.R     = p.real("scene.radius");
   s.B     = p.real("scene.thickness");
-  if (s.shape == "ccnbd" || s.R == 0 || s.B == 0)
+  if (s.shape == SceneShape::ccnbd || s.R == 0 || s.B == 0)
   {
     namespace fs = std::filesystem;
     fs::path sp  = p.text("scene.specimens");
     if (sp.is_relative())
       sp = fs::path(path).parent_path() / sp;
     const SpecimenSet set = read_specimens(sp.string());
-    const Specimen*   hit = nullptr;
-    for (const auto& sp_ : set.specimens)
-      if (sp_.name == p.text("scene.specimen"))
-        hit = &sp_;
-    if (!hit)
-      throw InputError(path + ": key 'scene.specimen': value '" + p.text("scene.specimen") +
-                       "' is not in " + sp.string());
+    const Specimen*   hit =
+        &set.find(p.text("scene.specimen"), path + ": key 'scene.specimen'");
     s.specimen_name = hit->name;
     if (s.R == 0)
       s.R = hit->R;
     if (s.B == 0)
       s.B = hit->B;
-    if (s.shape == "ccnbd")
-      s.chevron = meshes::ChevronGeometry::from_notch(hit->R, hit->B, hit->a0(), hit->a1());
+    if (s.shape == SceneShape::ccnbd)
+      s.chevron = meshes::ChevronGeometry::of(*hit);
   }
-  if (s.shape == "ccnbd" && (s.R != s.chevron->R || s.B != s.chevron->B))
+  if (s.shape == SceneShape::ccnbd && (s.R != s.chevron->R || s.B != s.chevron->B))
     throw InputError(path + ": keys 'scene.radius'/'scene.thickness' must be 0 for shape ccnbd "
                             "(the notch is given by the specimen file)");
   s.L = s.B;
@@ -335,12 +340,12 @@ Scene read_scene(const std::string& path)
     const double cmin = p.real("packing.coarse_radius_min"), cmax = p.real("packing.coarse_radius_max");
     if (!(cmin > 0) || cmax < cmin)
       throw InputError(path + ": keys 'packing.coarse_radius_min'/'packing.coarse_radius_max': values " +
-                       num(cmin) + ", " + num(cmax) +
+                       format_g(cmin, 6) + ", " + format_g(cmax, 6) +
                        " m (valid: 0 < coarse_radius_min <= coarse_radius_max when "
                        "packing.band_half_width > 0)");
     if (p.real("packing.band_half_width") >= s.R)
       throw InputError(path + ": key 'packing.band_half_width': value " +
-                       num(p.real("packing.band_half_width")) + " m (valid range (0, " + num(s.R) +
+                       format_g(p.real("packing.band_half_width"), 6) + " m (valid range (0, " + format_g(s.R, 6) +
                        ") m: inside the specimen radius)");
     const double th = p.real("packing.transition_half_width");
     if (th > 0)
@@ -351,37 +356,37 @@ Scene read_scene(const std::string& path)
         throw InputError(
             path +
             ": keys 'packing.transition_radius_min'/'packing.transition_radius_max': values " +
-            num(tmin) + ", " + num(tmax) +
+            format_g(tmin, 6) + ", " + format_g(tmax, 6) +
             " m (valid: 0 < transition_radius_min <= transition_radius_max when "
             "packing.transition_half_width > 0)");
       if (!(th > p.real("packing.band_half_width") && th < s.R))
-        throw InputError(path + ": key 'packing.transition_half_width': value " + num(th) +
-                         " m (valid range (" + num(p.real("packing.band_half_width")) + ", " +
-                         num(s.R) +
+        throw InputError(path + ": key 'packing.transition_half_width': value " + format_g(th, 6) +
+                         " m (valid range (" + format_g(p.real("packing.band_half_width"), 6) + ", " +
+                         format_g(s.R, 6) +
                          ") m: between packing.band_half_width and the specimen radius)");
       if (tmax * 6 > std::min(s.R, s.B))
-        throw InputError(path + ": key 'packing.transition_radius_max': value " + num(tmax) +
+        throw InputError(path + ": key 'packing.transition_radius_max': value " + format_g(tmax, 6) +
                          " m is too large for the specimen (valid range (0, " +
-                         num(std::min(s.R, s.B) / 6) + "] m)");
+                         format_g(std::min(s.R, s.B) / 6, 6) + "] m)");
     }
     if (cmax * 6 > std::min(s.R, s.B))
-      throw InputError(path + ": key 'packing.coarse_radius_max': value " + num(cmax) +
+      throw InputError(path + ": key 'packing.coarse_radius_max': value " + format_g(cmax, 6) +
                        " m is too large for the specimen (valid range (0, " +
-                       num(std::min(s.R, s.B) / 6) + "] m)");
+                       format_g(std::min(s.R, s.B) / 6, 6) + "] m)");
   }
   else if (p.real("packing.transition_half_width") > 0)
     throw InputError(path + ": key 'packing.transition_half_width': value " +
-                     num(p.real("packing.transition_half_width")) +
+                     format_g(p.real("packing.transition_half_width"), 6) +
                      " m needs a band (valid: 0 when packing.band_half_width = 0)");
   else if (p.text("packing.band_source") != "own")
     throw InputError(path + ": key 'packing.band_source': value '" + p.text("packing.band_source") +
                      "' needs a band (valid: own when packing.band_half_width = 0)");
   if (s.material.radius_max * 6 > std::min(s.R, s.B))
-    throw InputError(path + ": key 'particle.radius_max': value " + num(s.material.radius_max) +
+    throw InputError(path + ": key 'particle.radius_max': value " + format_g(s.material.radius_max, 6) +
                      " m is too large for the specimen (valid range (0, " +
-                     num(std::min(s.R, s.B) / 6) + "] m: at least 3 particles across)");
-  if (s.shape == "ccnbd" && p.real("scene.kerf_width") < 2 * s.material.radius_max)
-    log::warning(path + ": scene.kerf_width = " + num(p.real("scene.kerf_width")) +
+                     format_g(std::min(s.R, s.B) / 6, 6) + "] m: at least 3 particles across)");
+  if (s.shape == SceneShape::ccnbd && p.real("scene.kerf_width") < 2 * s.material.radius_max)
+    log::warning(path + ": scene.kerf_width = " + format_g(p.real("scene.kerf_width"), 6) +
                  " m is below 2 radius_max: particles on both faces of the notch can touch");
   const auto given = [&p](const std::string& key)
   {
@@ -391,14 +396,14 @@ Scene read_scene(const std::string& path)
     return false;
   };
   if (p.real("platen.set_speed") > 0 && given("platen.step_displacement"))
-    throw InputError(path + ": key 'platen.set_speed': value " + num(p.real("platen.set_speed")) +
+    throw InputError(path + ": key 'platen.set_speed': value " + format_g(p.real("platen.set_speed"), 6) +
                      " m/s and platen.step_displacement = " +
-                     num(p.real("platen.step_displacement")) +
+                     format_g(p.real("platen.step_displacement"), 6) +
                      " m both set the platen speed (valid: one of them; set_speed = 0 to use "
                      "step_displacement)");
   if (p.real("platen.elastic_speed_factor") > 1 && p.text("platen.servo") != "energy_ratio")
     throw InputError(path + ": key 'platen.elastic_speed_factor': value " +
-                     num(p.real("platen.elastic_speed_factor")) +
+                     format_g(p.real("platen.elastic_speed_factor"), 6) +
                      " needs platen.servo = energy_ratio (valid: 1 when platen.servo = " +
                      p.text("platen.servo") +
                      "; without the servo the fast elastic part's vibrations run into the failure)");
@@ -411,7 +416,7 @@ Specimen3D build_specimen(const Scene& scene, int threads)
   const ParameterSet& p = scene.params;
   const Material&     m = scene.material;
   Specimen3D          out;
-  const Shape         shape = scene.shape == "ucs" ? Shape{Shape::Axis::x, scene.R, scene.L}
+  const Shape         shape = scene.shape == SceneShape::ucs ? Shape{Shape::Axis::x, scene.R, scene.L}
                                                    : Shape{Shape::Axis::z, scene.R, scene.B};
   PackingOptions      po;
   po.radius_min     = m.radius_min;
@@ -431,8 +436,8 @@ Specimen3D build_specimen(const Scene& scene, int threads)
   po.band_from_uniform     = p.text("packing.band_source") == "uniform";
   ParticleStore all = pack(shape, po, &out.packing);
   if (out.packing.max_overlap > 10 * po.tolerance)
-    log::warning("dem packing: relaxation left overlaps up to " + num(out.packing.max_overlap) +
-                 " r_min (tolerance " + num(po.tolerance) +
+    log::warning("dem packing: relaxation left overlaps up to " + format_g(out.packing.max_overlap, 6) +
+                 " r_min (tolerance " + format_g(po.tolerance, 6) +
                  "); lower packing.solid_fraction or raise packing.max_iterations");
   // Kerf and flats.
   std::vector<std::uint8_t> keep(all.size(), 1);
@@ -446,7 +451,7 @@ Specimen3D build_specimen(const Scene& scene, int threads)
       keep[i] = 0;
       ++out.removed_kerf;
     }
-    else if (scene.shape != "ucs" && std::fabs(all.pos[i].x) + all.radius[i] > xflat)
+    else if (scene.shape != SceneShape::ucs && std::fabs(all.pos[i].x) + all.radius[i] > xflat)
     {
       keep[i] = 0;
       ++out.removed_flats;

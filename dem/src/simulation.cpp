@@ -1,7 +1,7 @@
 #include "ccnbd/dem/simulation.hpp"
 
 #include "bond_lanes.hpp"
-#include "simulation_format.hpp"
+#include "ccnbd/core/format.hpp"
 #include "thread_id.hpp"
 
 #include <algorithm>
@@ -9,7 +9,6 @@
 
 namespace ccnbd::dem
 {
-using detail::fmt;
 using detail::thread_id;
 
 namespace
@@ -47,7 +46,7 @@ Simulation::Simulation(ParticleStore     particles,
       platens_(platens)
 {
   if (!(opt_.dt > 0) || !std::isfinite(opt_.dt))
-    throw SimulationError("dem: the time step must be positive and finite, got " + fmt(opt_.dt));
+    throw SimulationError("dem: the time step must be positive and finite, got " + format_g(opt_.dt, 4));
   if (p_.size() == 0)
     throw SimulationError("dem: no particles");
   // Escape box: the initial bounding box enlarged by half its largest size on every side.
@@ -725,7 +724,7 @@ void Simulation::update_books_and_check()
   if (!std::isfinite(internal) || !std::isfinite(books_.work))
     throw SimulationError("dem: the energy became non-finite at step " + std::to_string(step_) +
                           ": the time step is unstable (time.safety_factor = " +
-                          fmt(opt_.safety_factor) + "; keep it <= 1.3)");
+                          format_g(opt_.safety_factor, 4) + "; keep it <= 1.3)");
   // Energy from nowhere: more than 10 % of all the energy that has passed through the books,
   // and more than the strain energy of ten bonds at their tensile strength (1e-9 J without
   // bonds). A stable run stays near 1 % (docs/dem-model.md Sect. 8).
@@ -736,9 +735,9 @@ void Simulation::update_books_and_check()
   const double e_bond = e_bond_;
   if (excess > 0.1 * scale && excess > 10 * e_bond)
     throw SimulationError("dem: energy grows without work at step " + std::to_string(step_) +
-                          " (internal energy exceeds the work done by " + fmt(excess) + " J of " +
-                          fmt(scale) + " J): the time step is unstable (time.safety_factor = " +
-                          fmt(opt_.safety_factor) + "; keep it <= 1.3)");
+                          " (internal energy exceeds the work done by " + format_g(excess, 4) + " J of " +
+                          format_g(scale, 4) + " J): the time step is unstable (time.safety_factor = " +
+                          format_g(opt_.safety_factor, 4) + "; keep it <= 1.3)");
   // The damping work cannot be negative in a stable run: a step's term, -dt Fd . (v + v')/2
   // (Eq. 19, Fd against sgn v), is negative only when a velocity component flips sign and grows
   // from one step to the next, the two-step oscillation of a local instability. The energy growth above
@@ -746,10 +745,10 @@ void Simulation::update_books_and_check()
   // (measured: time.safety_factor = 2 at level 1, two seeds in five, docs/dem-model.md Sect. 10).
   // (E_b and E_broken are booked incrementally and may dip below zero in a healthy run.)
   if (books_.damping < -0.01 * scale && -books_.damping > e_bond)
-    throw SimulationError("dem: the damping work E_d became negative (" + fmt(books_.damping) +
+    throw SimulationError("dem: the damping work E_d became negative (" + format_g(books_.damping, 4) +
                           " J) at step " + std::to_string(step_) +
                           ": the time step is unstable (time.safety_factor = " +
-                          fmt(opt_.safety_factor) + "; keep it <= 1.3)");
+                          format_g(opt_.safety_factor, 4) + "; keep it <= 1.3)");
   travel_ += (xl_next - platens_.x_left) + (platens_.x_right - xr_next);
   x_left_prev_     = platens_.x_left;
   x_right_prev_    = platens_.x_right;

@@ -2,13 +2,12 @@
 // fragments"); split from simulation.cpp, the same code.
 #include "ccnbd/core/log.hpp"
 #include "ccnbd/dem/simulation.hpp"
-#include "simulation_format.hpp"
+#include "ccnbd/core/format.hpp"
 
 #include <algorithm>
 
 namespace ccnbd::dem
 {
-using detail::fmt;
 
 // Particles outside the escape box (the initial bounding box enlarged by half its size on
 // every side). A loose fragment leaves after the first break: the particle and the particles
@@ -66,10 +65,10 @@ void Simulation::handle_escapes()
                                         " particles (1 %), i.e. to the specimen";
       throw SimulationError(
           "dem: particle " + std::to_string(p_.id[i0]) + " left the domain at step " +
-          std::to_string(step_) + " (x = " + fmt(x.x) + ", " + fmt(x.y) + ", " + fmt(x.z) +
+          std::to_string(step_) + " (x = " + format_g(x.x, 4) + ", " + format_g(x.y, 4) + ", " + format_g(x.z, 4) +
           " m; " + why + ", so it is not a loose fragment): the run is unstable " +
-          "(time.safety_factor = " + fmt(opt_.safety_factor) + ", damping = " +
-          fmt(opt_.damping) + ")");
+          "(time.safety_factor = " + format_g(opt_.safety_factor, 4) + ", damping = " +
+          format_g(opt_.damping, 4) + ")");
     }
     remove.insert(remove.end(), cluster.begin(), cluster.end());
   }
@@ -80,7 +79,7 @@ void Simulation::handle_escapes()
   if (n_ejected_ == 0)
     log::warning("dem: a loose fragment of " + std::to_string(remove.size()) + " particle(s) (" +
                  "particle " + std::to_string(p_.id[esc.front()]) + ") left the domain at step " +
-                 std::to_string(step_) + " and is removed; its kinetic energy " + fmt(e) +
+                 std::to_string(step_) + " and is removed; its kinetic energy " + format_g(e, 4) +
                  " J is booked as E_ejected (later removals are only counted)");
   for (const std::int32_t i : remove)
   {

@@ -127,113 +127,93 @@ std::vector<double> Simulation::damage() const
   return dmg;
 }
 
+namespace
+{
+/// The checkpoint archives of Simulation::visit_state: arrays (length first) and plain values.
+struct StateWriter
+{
+  std::ostream& os;
+  template <class... V> void arrays(const V&... v) { io::put(os, v...); }
+  template <class T> void value(const T& v) { io::put_pod(os, v); }
+};
+struct StateReader
+{
+  std::istream& is;
+  template <class... V> void arrays(V&... v) { io::get(is, v...); }
+  template <class T> void value(T& v) { io::get_pod(is, v); }
+};
+} // namespace
+
+// Version 3: removed loose fragments and E_ejected (docs/dem-model.md Sect. 8). The contact
+// store and the positions at the last Verlet build are saved, so that a resumed run keeps the
+// exact contact list of the saved one (a rebuild could change it and with it the rounding of
+// the force sums).
+template <class Self, class Archive> void Simulation::visit_state(Self& s, Archive& ar)
+{
+  ar.arrays(s.p_.id,
+            s.p_.radius,
+            s.p_.mass,
+            s.p_.inertia,
+            s.p_.pos,
+            s.p_.pos0,
+            s.p_.vel,
+            s.p_.omega,
+            s.p_.force,
+            s.p_.torque,
+            s.p_.fixed);
+  ar.arrays(s.b_.i,
+            s.b_.j,
+            s.b_.radius,
+            s.b_.length0,
+            s.b_.kn,
+            s.b_.ks,
+            s.b_.sigma_c,
+            s.b_.tau_c,
+            s.b_.tan_phi,
+            s.b_.fn,
+            s.b_.fs,
+            s.b_.mt,
+            s.b_.mb,
+            s.b_.intact);
+  ar.arrays(s.c_.i,
+            s.c_.j,
+            s.c_.bond,
+            s.c_.fs,
+            s.c_.touching,
+            s.pos_at_build_,
+            s.wall_fs_left_,
+            s.wall_fs_right_,
+            s.events_,
+            s.removed_);
+  ar.value(s.books_);
+  ar.value(s.n_ejected_);
+  ar.value(s.step_);
+  ar.value(s.n_broken_);
+  ar.value(s.time_);
+  ar.value(s.travel_);
+  ar.value(s.x_left_prev_);
+  ar.value(s.x_right_prev_);
+  ar.value(s.platens_.x_left);
+  ar.value(s.platens_.x_right);
+  ar.value(s.force_left_);
+  ar.value(s.force_right_);
+  ar.value(s.box_lo_);
+  ar.value(s.box_hi_);
+}
+
 void Simulation::save(std::ostream& os) const
 {
-  // Version 3: removed loose fragments and E_ejected (docs/dem-model.md Sect. 8).
   io::put_header(os, "ccnbd-dem-state", 3);
-  io::put(os,
-          p_.id,
-          p_.radius,
-          p_.mass,
-          p_.inertia,
-          p_.pos,
-          p_.pos0,
-          p_.vel,
-          p_.omega,
-          p_.force,
-          p_.torque,
-          p_.fixed);
-  io::put(os,
-          b_.i,
-          b_.j,
-          b_.radius,
-          b_.length0,
-          b_.kn,
-          b_.ks,
-          b_.sigma_c,
-          b_.tau_c,
-          b_.tan_phi,
-          b_.fn,
-          b_.fs,
-          b_.mt,
-          b_.mb,
-          b_.intact);
-  io::put(os,
-          c_.i,
-          c_.j,
-          c_.bond,
-          c_.fs,
-          c_.touching,
-          pos_at_build_,
-          wall_fs_left_,
-          wall_fs_right_,
-          events_,
-          removed_);
-  io::put_pod(os, books_);
-  io::put_pod(os, n_ejected_);
-  io::put_pod(os, step_);
-  io::put_pod(os, n_broken_);
-  io::put_pod(os, time_);
-  io::put_pod(os, travel_);
-  io::put_pod(os, x_left_prev_);
-  io::put_pod(os, x_right_prev_);
-  io::put_pod(os, platens_.x_left);
-  io::put_pod(os, platens_.x_right);
-  io::put_pod(os, force_left_);
-  io::put_pod(os, force_right_);
-  io::put_pod(os, box_lo_);
-  io::put_pod(os, box_hi_);
+  StateWriter w{os};
+  visit_state(*this, w);
 }
 
 void Simulation::load(std::istream& is)
 {
   io::get_header(is, "ccnbd-dem-state", 3);
-  io::get(is,
-          p_.id,
-          p_.radius,
-          p_.mass,
-          p_.inertia,
-          p_.pos,
-          p_.pos0,
-          p_.vel,
-          p_.omega,
-          p_.force,
-          p_.torque,
-          p_.fixed);
+  StateReader r{is};
+  visit_state(*this, r);
   p_.n_owned = p_.size();
-  io::get(is,
-          b_.i,
-          b_.j,
-          b_.radius,
-          b_.length0,
-          b_.kn,
-          b_.ks,
-          b_.sigma_c,
-          b_.tau_c,
-          b_.tan_phi,
-          b_.fn,
-          b_.fs,
-          b_.mt,
-          b_.mb,
-          b_.intact);
-  ContactStore c;
-  io::get(is, c.i, c.j, c.bond, c.fs, c.touching);
-  std::vector<Vec3> pab;
-  io::get(is, pab, wall_fs_left_, wall_fs_right_, events_, removed_);
-  io::get_pod(is, books_);
-  io::get_pod(is, n_ejected_);
-  io::get_pod(is, step_);
-  io::get_pod(is, n_broken_);
-  io::get_pod(is, time_);
-  io::get_pod(is, travel_);
-  io::get_pod(is, x_left_prev_);
-  io::get_pod(is, x_right_prev_);
-  io::get_pod(is, platens_.x_left);
-  io::get_pod(is, platens_.x_right);
-  io::get_pod(is, force_left_);
-  io::get_pod(is, force_right_);
-  io::get_pod(is, box_lo_);
-  io::get_pod(is, box_hi_);
   const std::size_t n = p_.size();
   if (removed_.size() != n)
     throw std::runtime_error("checkpoint: " + std::to_string(removed_.size()) +
@@ -248,11 +228,8 @@ void Simulation::load(std::istream& is)
   ed_.assign(n, 0);
   ew_.assign(n, 0);
   build_bond_adjacency();
-  // Restore the exact Verlet list of the saved run (a rebuild here could change the list and
-  // with it the rounding of the force sums).
-  c_            = std::move(c);
-  pos_at_build_ = std::move(pab);
-  build_contact_adjacency();
+  build_contact_adjacency(); // of the saved Verlet list
+
   moved2_ = 0;
   for (std::size_t i = 0; i < n; ++i) // removed particles add 0 (handle_escapes())
     moved2_ = std::max(moved2_, norm2(p_.pos[i] - pos_at_build_[i]));

@@ -10,7 +10,6 @@ namespace ccnbd::fem
 {
 using namespace dealii;
 using cohesive_detail::LigamentFace;
-using cohesive_detail::num;
 namespace tag = ccnbd::meshes;
 
 CohesiveModel::CohesiveModel() : impl_(std::make_unique<Impl>()) {}

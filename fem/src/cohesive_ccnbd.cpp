@@ -135,7 +135,7 @@ CcnbdCohesiveResult run_ccnbd_cohesive(const Specimen& s, const ParameterSet& cp
   out.E        = cp.real("material.E");
   out.nu       = cp.real("material.nu");
   out.law      = law_from(cp, G_c);
-  const auto g = meshes::ChevronGeometry::from_notch(s.R, s.B, s.a0(), s.a1());
+  const auto g = meshes::ChevronGeometry::of(s);
   if (!(s.Pmax > 0))
     throw InputError("cohesive: specimen " + s.name + " has no P_max (sets the load patch)");
   const auto hc = hertz_line_contact(s.Pmax, s.R, s.B, out.E, out.nu, cp.real("platen.E"),

@@ -6,7 +6,6 @@
 namespace ccnbd::fem
 {
 using namespace dealii;
-using cohesive_detail::num;
 
 namespace
 {
@@ -38,19 +37,19 @@ CohesiveResult CohesiveModel::run(double E, double nu, const CohesiveLaw& law,
 {
   Impl& d = *impl_;
   if (!(E > 0) || !(nu > -1 && nu < 0.5))
-    throw InputError("cohesive: E = " + num(E) + " Pa, nu = " + num(nu) +
+    throw InputError("cohesive: E = " + format_g(E, 4) + " Pa, nu = " + format_g(nu, 4) +
                      " (valid: E > 0, -1 < nu < 0.5)");
   if (!(law.sigma_t > 0) || !(law.G_c > 0))
-    throw InputError("cohesive: sigma_t = " + num(law.sigma_t) + " Pa, G_c = " + num(law.G_c) +
+    throw InputError("cohesive: sigma_t = " + format_g(law.sigma_t, 4) + " Pa, G_c = " + format_g(law.G_c, 4) +
                      " J/m^2 (valid: both > 0)");
   if (law.kind == CohesiveLawKind::bilinear && !(law.delta0_ratio > 0 && law.delta0_ratio < 0.5))
-    throw InputError("cohesive: delta0_ratio = " + num(law.delta0_ratio) + " (valid: (0, 0.5))");
+    throw InputError("cohesive: delta0_ratio = " + format_g(law.delta0_ratio, 4) + " (valid: (0, 0.5))");
   if (!(ctl.step_tol >= 0 && ctl.step_tol <= 0.1) || !(ctl.max_step_over_dc > 0) ||
       !(ctl.cg_forcing >= 0 && ctl.cg_forcing <= 0.1))
-    throw InputError("cohesive: control.step_tol = " + num(ctl.step_tol) +
+    throw InputError("cohesive: control.step_tol = " + format_g(ctl.step_tol, 4) +
                      " (valid: [0, 0.1]), control.max_step_over_dc = " +
-                     num(ctl.max_step_over_dc) + " (valid: > 0), control.cg_forcing = " +
-                     num(ctl.cg_forcing) + " (valid: [0, 0.1])");
+                     format_g(ctl.max_step_over_dc, 4) + " (valid: > 0), control.cg_forcing = " +
+                     format_g(ctl.cg_forcing, 4) + " (valid: [0, 0.1])");
   const auto t_start = std::chrono::steady_clock::now();
   d.law              = law;
   d.ready            = true;
@@ -312,7 +311,7 @@ CohesiveResult CohesiveModel::run(double E, double nu, const CohesiveLaw& law,
     if (res.peak_passed && last.P > res.P_max)
     {
       res.rise_after_peak = true;
-      res.flags.push_back("the load rises again after the first peak: P = " + num(last.P) +
+      res.flags.push_back("the load rises again after the first peak: P = " + format_g(last.P, 4) +
                           " N > P_max at step " + std::to_string(last.step) +
                           " (the cracked halves carry load on the compressive zone)");
       res.completed = true;
@@ -366,9 +365,9 @@ CohesiveResult CohesiveModel::run(double E, double nu, const CohesiveLaw& law,
       os << "Newton failed at step " << step << " after " << ctl.max_cuts
          << " step halvings (control "
          << (ctl.mode == CohesiveControl::Mode::opening ? "opening" : "displacement")
-         << ", last increment " << num(inc * 2) << " m, load-line displacement "
-         << num(d.setup.displacement_factor * Delta_old) << " m, P "
-         << num(res.steps.back().P) << " N)";
+         << ", last increment " << format_g(inc * 2, 4) << " m, load-line displacement "
+         << format_g(d.setup.displacement_factor * Delta_old, 4) << " m, P "
+         << format_g(res.steps.back().P, 4) << " N)";
       if (ctl.mode == CohesiveControl::Mode::displacement && res.peak_step >= 0)
         os << "; snap-back suspected: use control.mode = opening";
       res.failure = os.str();
@@ -397,8 +396,8 @@ CohesiveResult CohesiveModel::run(double E, double nu, const CohesiveLaw& law,
       // only be followed by lowering the displacement: snap-back), reported, not crept along
       if (inc < 1e-4 * onset)
       {
-        res.failure = "displacement step collapsed to " + num(inc) + " m (< 1e-4 of the first "
-                      "step) at step " + std::to_string(step) + ", P " + num(res.steps.back().P) +
+        res.failure = "displacement step collapsed to " + format_g(inc, 4) + " m (< 1e-4 of the first "
+                      "step) at step " + std::to_string(step) + ", P " + format_g(res.steps.back().P, 4) +
                       " N: a limit point that displacement control cannot pass; snap-back "
                       "suspected: use control.mode = opening";
         break;
@@ -410,9 +409,9 @@ CohesiveResult CohesiveModel::run(double E, double nu, const CohesiveLaw& law,
     res.flags.push_back(std::to_string(cuts_total) + " step halvings (Newton did not converge)");
   if (res.min_elements_per_zone < ctl.min_elements_per_zone)
     res.flags.push_back("cohesive zone under-resolved: l_cz/h = " +
-                        num(res.min_elements_per_zone) + " < " + num(ctl.min_elements_per_zone) +
+                        format_g(res.min_elements_per_zone, 4) + " < " + format_g(ctl.min_elements_per_zone, 4) +
                         " node spacings h = face/p, p = " + std::to_string(d.setup.degree) +
-                        " (l_cz = " + num(res.l_cz) + " m)");
+                        " (l_cz = " + format_g(res.l_cz, 4) + " m)");
   if (res.min_elements_per_zone == std::numeric_limits<double>::max())
     res.min_elements_per_zone = 0;
   // an unstable jump (snap-through) crossed at fixed control: the released energy goes into
@@ -421,16 +420,16 @@ CohesiveResult CohesiveModel::run(double E, double nu, const CohesiveLaw& law,
     if (res.steps[i].balance_error - res.steps[i - 1].balance_error > 5e-3)
     {
       std::ostringstream os;
-      os << "unstable jump at step " << res.steps[i].step << ": P " << num(res.steps[i - 1].P)
-         << " -> " << num(res.steps[i].P) << " N, cracked area " << num(res.steps[i - 1].cracked_area)
-         << " -> " << num(res.steps[i].cracked_area) << " m^2, energy balance error "
-         << num(100 * res.steps[i].balance_error) << " % (energy not booked: motion)"
+      os << "unstable jump at step " << res.steps[i].step << ": P " << format_g(res.steps[i - 1].P, 4)
+         << " -> " << format_g(res.steps[i].P, 4) << " N, cracked area " << format_g(res.steps[i - 1].cracked_area, 4)
+         << " -> " << format_g(res.steps[i].cracked_area, 4) << " m^2, energy balance error "
+         << format_g(100 * res.steps[i].balance_error, 4) << " % (energy not booked: motion)"
          << (ctl.mode == CohesiveControl::Mode::displacement ? "; use control.mode = opening" : "");
       res.flags.push_back(os.str());
       break;
     }
   if (!res.peak_passed)
-    res.flags.push_back("peak not passed (no load drop of " + num(100 * ctl.peak_drop) +
+    res.flags.push_back("peak not passed (no load drop of " + format_g(100 * ctl.peak_drop, 4) +
                         " % below the largest load; P_max is the largest sampled load)");
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return res;

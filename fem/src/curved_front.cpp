@@ -2,6 +2,7 @@
 // K_IC = P_max/(B sqrt(D)) Y*, so Y* = K B sqrt(D)/P; the front is any polyline in the ligament.
 #include "ccnbd/fem/curved_front.hpp"
 
+#include "ccnbd/core/format.hpp"
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/log.hpp"
 #include "ccnbd/fem/contact.hpp"
@@ -21,11 +22,6 @@ namespace ccnbd::fem
 {
 namespace
 {
-double seconds_since(std::chrono::steady_clock::time_point t0)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 std::string fixed4(double v)
 {
   std::ostringstream os;
@@ -310,7 +306,7 @@ CurvedFrontSetup curved_front_setup(const Specimen&     s,
 {
   CurvedFrontSetup c;
   c.specimen    = s;
-  c.geometry    = meshes::ChevronGeometry::from_notch(s.R, s.B, s.a0(), s.a1());
+  c.geometry    = meshes::ChevronGeometry::of(s);
   c.mat         = Material{fp.real("material.E"), fp.real("material.nu")};
   c.P           = fp.real("load.P") > 0 ? fp.real("load.P") : s.Pmax;
   c.fem_params  = fp;

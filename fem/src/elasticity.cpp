@@ -1,6 +1,7 @@
 // Linear elasticity on gmsh tets: deal.II 9.4 (FE_SimplexP, MappingFE, QGaussSimplex) with
 // CG with Trilinos ML or PETSc GAMG; see elasticity.hpp and ../shared/notes/fem-methods.md sections 3 and 5.
 #include "ccnbd/core/error.hpp"
+#include "ccnbd/core/format.hpp"
 #include "ccnbd/core/output.hpp"
 #include "ccnbd/meshes/mesh_contract.hpp"
 #include "model_impl.hpp"
@@ -41,10 +42,6 @@ namespace tag = ccnbd::meshes;
 
 namespace
 {
-double seconds_since(std::chrono::steady_clock::time_point t0)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 } // namespace
 
 void ensure_mpi()

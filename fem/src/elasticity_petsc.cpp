@@ -7,6 +7,8 @@
 // (-ksp_monitor, -pc_gamg_threshold, -log_view, ...).
 #include "model_impl.hpp"
 
+#include "ccnbd/core/format.hpp"
+
 #include <petscksp.h>
 
 #include <chrono>
@@ -27,11 +29,6 @@ void check(PetscErrorCode ierr, const char* what)
   throw std::runtime_error(std::string("fem: PETSc ") + what + " failed (error " +
                            std::to_string(int(ierr)) + (text ? std::string(": ") + text : "") +
                            ")");
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t0)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 /// The PETSc objects of one solve, destroyed in every case. `db` is the options database of

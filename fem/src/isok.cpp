@@ -2,6 +2,7 @@
 // with remeshing at every step, and the family over a sequence of crack areas.
 #include "ccnbd/fem/isok.hpp"
 
+#include "ccnbd/core/format.hpp"
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/lsq.hpp"
 #include "ccnbd/core/log.hpp"
@@ -16,11 +17,6 @@ namespace ccnbd::fem
 {
 namespace
 {
-double seconds_since(std::chrono::steady_clock::time_point t0)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 double length(const std::vector<Point2>& f)
 {
   double L = 0;
@@ -81,12 +77,6 @@ double polyval(const std::vector<double>& c, double u)
   return v;
 }
 
-std::string num(double v, int p = 4)
-{
-  std::ostringstream os;
-  os << std::setprecision(p) << v;
-  return os.str();
-}
 } // namespace
 
 std::vector<Point2> resample_nodes(const std::vector<Point2>& f, int n)
@@ -143,9 +133,9 @@ shift_to_area(const IsoKProblem& p, const std::vector<Point2>& nodes, double A, 
   };
   const auto unreachable = [&](double s_last, const char* why)
   {
-    return InputError("iso-K: cannot reach the crack area " + num(A * 1e6) + " mm^2 by shifting the front (" +
-                      why + "; last shift that worked " + num(s_last * 1e3) + " mm, area there " +
-                      num(s_last == 0 ? area_at(0) * 1e6 : area_at(s_last) * 1e6) + " mm^2)");
+    return InputError("iso-K: cannot reach the crack area " + format_g(A * 1e6, 4) + " mm^2 by shifting the front (" +
+                      why + "; last shift that worked " + format_g(s_last * 1e3, 4) + " mm, area there " +
+                      format_g(s_last == 0 ? area_at(0) * 1e6 : area_at(s_last) * 1e6, 4) + " mm^2)");
   };
   // bracket [lo, hi] with area(lo) < A <= area(hi): trial shifts double from h (as before); a
   // trial that fails is halved towards the last good one
@@ -226,8 +216,8 @@ IsoKFront relax_iso_k(const IsoKProblem&         p,
     out.residual_fit = r_fit;
     out.residual_raw = r_raw;
     log::info("iso-K " + name + ": iteration " + std::to_string(it) + ", area " +
-              num(rec.area * 1e6) + " mm^2, max |K_fit/K_interior - 1| = " + num(100 * r_fit, 3) +
-              " %, points " + num(100 * r_raw, 3) + " %");
+              format_g(rec.area * 1e6, 4) + " mm^2, max |K_fit/K_interior - 1| = " + format_g(100 * r_fit, 3) +
+              " %, points " + format_g(100 * r_raw, 3) + " %");
     if (r_fit <= o.tolerance)
     {
       out.converged = true;
@@ -257,9 +247,9 @@ IsoKFront relax_iso_k(const IsoKProblem&         p,
   }
   if (!out.converged)
     log::warning("iso-K " + name + ": not converged after " + std::to_string(out.iterations) +
-                 " solves" + (out.stalled ? " (stalled)" : "") + "; residual non-uniformity of K " + num(100 * out.residual_fit, 3) +
-                 " % (fit), " + num(100 * out.residual_raw, 3) + " % (points), tolerance " +
-                 num(100 * o.tolerance, 3) + " %");
+                 " solves" + (out.stalled ? " (stalled)" : "") + "; residual non-uniformity of K " + format_g(100 * out.residual_fit, 3) +
+                 " % (fit), " + format_g(100 * out.residual_raw, 3) + " % (points), tolerance " +
+                 format_g(100 * o.tolerance, 3) + " %");
   return out;
 }
 
@@ -387,8 +377,8 @@ IsoKFamily compute_isok_family(const CurvedFrontSetup&    c,
   {
     const double a = alphas[k] * g.R;
     if (!(a > g.a0 && a < g.a1))
-      throw InputError("iso-K: alpha = " + num(alphas[k]) + " must lie in (alpha0, alpha1) = (" +
-                       num(g.a0 / g.R) + ", " + num(g.a1 / g.R) + ")");
+      throw InputError("iso-K: alpha = " + format_g(alphas[k], 4) + " must lie in (alpha0, alpha1) = (" +
+                       format_g(g.a0 / g.R, 4) + ", " + format_g(g.a1 / g.R, 4) + ")");
     const double        A = g.ligament_area(a);
     std::vector<Point2> straight;
     const double        zb = g.ligament_half_width(a);
@@ -441,7 +431,7 @@ IsoKFamily compute_isok_family(const CurvedFrontSetup&    c,
   {
     std::string why;
     for (const auto& [a, w] : fam.skipped)
-      why += "; alpha " + num(a) + ": " + w;
+      why += "; alpha " + format_g(a, 4) + ": " + w;
     throw InputError("iso-K: " + std::to_string(fam.members.size()) + " of " +
                      std::to_string(alphas.size()) +
                      " areas reached, a fitted minimum needs " +

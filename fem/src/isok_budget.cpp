@@ -4,6 +4,7 @@
 // quadratic over the equivalent alpha). Each area starts from the nearest converged front
 // scaled to the new ligament width and shifted to the new area.
 #include "ccnbd/core/error.hpp"
+#include "ccnbd/core/format.hpp"
 #include "ccnbd/core/log.hpp"
 #include "ccnbd/fem/isok.hpp"
 
@@ -18,12 +19,6 @@ namespace ccnbd::fem
 {
 namespace
 {
-std::string num(double v, int p = 4)
-{
-  std::ostringstream os;
-  os << std::setprecision(p) << v;
-  return os.str();
-}
 } // namespace
 
 IsoKBudgetResult isok_ymin_near(const CurvedFrontSetup& c,
@@ -37,11 +32,11 @@ IsoKBudgetResult isok_ymin_near(const CurvedFrontSetup& c,
   const double  al0 = g.a0 / g.R, al1 = g.a1 / g.R;
   const double  lo = al0 + b.margin * (al1 - al0), hi = al1 - b.margin * (al1 - al0);
   if (!(alpha_m > al0 && alpha_m < al1))
-    throw InputError("iso-K budget: alpha_m = " + num(alpha_m) + " must lie in (alpha0, alpha1) = (" +
-                     num(al0) + ", " + num(al1) + ")");
+    throw InputError("iso-K budget: alpha_m = " + format_g(alpha_m, 4) + " must lie in (alpha0, alpha1) = (" +
+                     format_g(al0, 4) + ", " + format_g(al1, 4) + ")");
   if (b.n_areas < 3 || b.max_areas < b.n_areas || !(b.half_width > 0))
     throw InputError("iso-K budget: n_areas = " + std::to_string(b.n_areas) + ", max_areas = " +
-                     std::to_string(b.max_areas) + ", half_width = " + num(b.half_width) +
+                     std::to_string(b.max_areas) + ", half_width = " + format_g(b.half_width, 4) +
                      " (valid: 3 <= n_areas <= max_areas, half_width > 0)");
   const double step = 2 * b.half_width / (b.n_areas - 1);
   // as compute_isok_family: the fit of degree d needs d + 2 interior points
@@ -68,13 +63,13 @@ IsoKBudgetResult isok_ymin_near(const CurvedFrontSetup& c,
     if (!m.front.converged)
     {
       ++out.not_converged;
-      out.flags.push_back("not_converged: alpha_eq " + num(alpha) + " after " +
+      out.flags.push_back("not_converged: alpha_eq " + format_g(alpha, 4) + " after " +
                           std::to_string(m.front.iterations) + " solves, residual " +
-                          num(100 * m.front.residual_fit, 3) + " % (tolerance " +
-                          num(100 * o.tolerance, 3) + " %)");
+                          format_g(100 * m.front.residual_fit, 3) + " % (tolerance " +
+                          format_g(100 * o.tolerance, 3) + " %)");
     }
     for (const auto& f : m.result.flags)
-      out.flags.push_back("alpha_eq " + num(alpha) + ": " + f);
+      out.flags.push_back("alpha_eq " + format_g(alpha, 4) + ": " + f);
     return m;
   };
   // a neighbour's front as the start: its shape scaled onto the new straight front
@@ -118,13 +113,13 @@ IsoKBudgetResult isok_ymin_near(const CurvedFrontSetup& c,
   out.fitted   = fm.interior;
   out.area     = fm.alpha_m > 0 ? g.ligament_area(std::min(fm.alpha_m, al1) * g.R) : 0.0;
   if (!fm.interior)
-    out.flags.push_back("minimum_at_end: the smallest Y* is at alpha_eq " + num(fm.alpha_m) +
+    out.flags.push_back("minimum_at_end: the smallest Y* is at alpha_eq " + format_g(fm.alpha_m, 4) +
                         ", an end of the sampled range (not a fitted minimum)");
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.cpu_s  = double(std::clock() - c0) / CLOCKS_PER_SEC;
-  log::info("iso-K budget: Y*_min,iso " + num(out.ymin, 6) + " at alpha_eq " + num(out.alpha_eq) +
-            " (STCA alpha_m " + num(alpha_m) + "), " + std::to_string(out.members.size()) +
-            " areas, " + std::to_string(out.solves) + " solves, " + num(out.cpu_s, 3) + " s CPU");
+  log::info("iso-K budget: Y*_min,iso " + format_g(out.ymin, 6) + " at alpha_eq " + format_g(out.alpha_eq, 4) +
+            " (STCA alpha_m " + format_g(alpha_m, 4) + "), " + std::to_string(out.members.size()) +
+            " areas, " + std::to_string(out.solves) + " solves, " + format_g(out.cpu_s, 3) + " s CPU");
   return out;
 }
 

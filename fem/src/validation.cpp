@@ -2,6 +2,7 @@
 // with its source; every tolerance is stated with the case.
 #include "ccnbd/fem/validation.hpp"
 
+#include "ccnbd/core/format.hpp"
 #include "ccnbd/fem/domain_integral.hpp"
 #include "ccnbd/fem/elasticity.hpp"
 #include "ccnbd/meshes/validation_meshes.hpp"
@@ -44,19 +45,6 @@ ValidationCase make_case(const std::string& name,
   c.tolerance = tol;
   c.pass      = std::abs(error) <= tol;
   return c;
-}
-
-std::string fmt(double v, int prec = 4)
-{
-  std::ostringstream os;
-  os.precision(prec);
-  os << v;
-  return os.str();
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t0)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 struct EdgeRun
@@ -138,7 +126,7 @@ std::vector<ValidationCase> validate_penny(int level, const std::string& dir)
   {
     c->n_dofs = model.stats().n_dofs;
     c->wall_s = seconds_since(t0);
-    c->detail = "ring spread of J <= " + fmt(100 * spread, 2) + " %; a/Rc = " + fmt(s.a / s.Rc);
+    c->detail = "ring spread of J <= " + format_g(100 * spread, 2) + " %; a/Rc = " + format_g(s.a / s.Rc, 4);
   }
   return {cJ, cI};
 }
@@ -171,7 +159,7 @@ std::vector<ValidationCase> validate_edge_crack(int level, const std::string& di
   {
     c->n_dofs = r.n_dofs;
     c->wall_s = seconds_since(t0);
-    c->detail = "ring spread " + fmt(100 * r.spread, 2) + " %";
+    c->detail = "ring spread " + format_g(100 * r.spread, 2) + " %";
   }
   return {cJ, cI};
 }
@@ -206,8 +194,8 @@ std::vector<ValidationCase> validate_brazilian(int level, const std::string& dir
       "cracked Brazilian disc (plane strain), K from J", ref, mid.K_J, K, mid.K_J / K - 1, 0.02);
   c.n_dofs = model.stats().n_dofs;
   c.wall_s = seconds_since(t0);
-  c.detail = "K_I (interaction) / reference = " + fmt(mid.K_I_avg / K, 5) + ", ring spread " +
-             fmt(100 * mid.ring_spread, 2) + " %";
+  c.detail = "K_I (interaction) / reference = " + format_g(mid.K_I_avg / K, 5) + ", ring spread " +
+             format_g(100 * mid.ring_spread, 2) + " %";
   return {c};
 }
 
@@ -235,7 +223,7 @@ std::vector<ValidationCase> validate_energy_and_scaling(int level, const std::st
                       mid.int_J / (s.t * G) - 1,
                       0.01);
   cG.n_dofs = mid.n_dofs;
-  cG.detail = "U(a-da) = " + fmt(lo.U, 8) + " J, U(a+da) = " + fmt(hi.U, 8) + " J";
+  cG.detail = "U(a-da) = " + format_g(lo.U, 8) + " J, U(a+da) = " + format_g(hi.U, 8) + " J";
 
   // Y* = K B sqrt(D)/P is independent of E and K is linear in the load
   const EdgeRun e2 = run_edge(s, Material{2 * m.E, m.nu}, sigma, path_in(dir, "edge_mid.msh"));

@@ -2,6 +2,7 @@
 // (ISRM 1995): K_IC = P_max/(B sqrt(D)) Y*_min, so Y* = K B sqrt(D)/P.
 #include "ccnbd/fem/ystar.hpp"
 
+#include "ccnbd/core/format.hpp"
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/lsq.hpp"
 #include "ccnbd/core/log.hpp"
@@ -24,11 +25,6 @@ namespace ccnbd::fem
 {
 namespace
 {
-double seconds_since(std::chrono::steady_clock::time_point t0)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 /// Fraction of the platen force P that acts on the model's load patches (sum of |F_x|).
 double load_fraction(meshes::Model m)
 {
@@ -105,6 +101,257 @@ FittedMinimum fit_minimum(const std::vector<double>& x,
   return f;
 }
 
+namespace
+{
+/// What every crack length of one sweep shares: the specimen, the material and load (Eq. 1 and
+/// the Hertz strip), the mesh request, the rings and the solver. Built once by the sweep.
+struct Sweep
+{
+  const Specimen&          s;
+  const ParameterSet&      fp;
+  std::string              workdir, vtu_path;
+  meshes::ChevronGeometry  g;
+  Material                 mat;
+  double                   P = 0, E_prime = 0, b_load = 0;
+  meshes::CcnbdMeshRequest req_base;
+  int                      nref  = 0;
+  double                   h_eff = 0, r_max = 0, scale = 0;
+  std::vector<Ring>        rings;
+  SolverOptions            so;
+  bool                     morph = false;
+  std::string              compliance;
+
+  AlphaPoint solve_at(double alpha, const std::string& name, bool write_vtu, bool local) const;
+
+private:
+  meshes::MeshInfo mesh_at(AlphaPoint& pt, const std::string& name, bool local) const;
+  void             flag_failures(AlphaPoint& pt, const FrontResult& res, double L, bool converged) const;
+  void compliance_by_morph(AlphaPoint& pt, ElasticModel& model, const Load& load,
+                           const meshes::MeshInfo& info, const FrontResult& res,
+                           const FrontOptions& fo) const;
+  void morph_check(AlphaPoint& pt, ElasticModel& model, const Load& load, const FrontResult& res,
+                   const FrontOptions& fo, double alpha) const;
+};
+
+// Step 1 of a crack length: its straight-front mesh (rank 0 writes it, the others read its
+// sidecar once it is there; `local`: this rank alone).
+meshes::MeshInfo Sweep::mesh_at(AlphaPoint& pt, const std::string& name, bool local) const
+{
+  auto req         = req_base;
+  req.crack_length = pt.a;
+  req.msh_path     = (std::filesystem::path(workdir) / (name + ".msh")).string();
+  const auto       t0 = std::chrono::steady_clock::now();
+  meshes::MeshInfo info;
+  if (local || model_rank() == 0)
+    info = meshes::generate_ccnbd_mesh(req);
+  if (!local)
+  {
+    model_barrier();
+    if (model_rank() != 0)
+      info = meshes::read_mesh_info(meshes::sidecar_path(req.msh_path));
+  }
+  pt.t_mesh = seconds_since(t0);
+  return info;
+}
+
+// Where the method fails: flags, never silent (docs/fem-ystar.md "Flags").
+void Sweep::flag_failures(AlphaPoint& pt, const FrontResult& res, double L, bool converged) const
+{
+  if (L < r_max)
+    pt.flags.push_back("front_too_short: front length " + std::to_string(L * 1e3) +
+                       " mm < outer ring radius " + std::to_string(r_max * 1e3) + " mm");
+  if (0.5 * (s.B - pt.b) < r_max)
+    pt.flags.push_back("near_alpha1: the front end is within one ring radius of the faces");
+  if (res.any_reaches_load_patch)
+    pt.flags.push_back("domain_reaches_load_patch");
+  if (res.any_reaches_kerf)
+    pt.flags.push_back("domain_reaches_notch_walls");
+  if (res.any_rings_disagree)
+    pt.flags.push_back("rings_disagree: spread " + std::to_string(100 * pt.ring_spread) + " %");
+  if (!converged)
+    pt.flags.push_back("solver_not_converged");
+  for (const auto& f : pt.flags)
+    log::warning("ystar " + s.name + " alpha = " + std::to_string(pt.alpha) + ": " + f);
+}
+
+// Compliance on one mesh family: G = -dPi/dA = (P^2/2) dC/dA by the same mesh morphed by
+// +-delta along the crack, every front node advancing, the ends along the saw-cut edge (the
+// second route of ccnbd front ystar, issue 26; Parks 1974, deLorenzi 1982).
+void Sweep::compliance_by_morph(AlphaPoint& pt, ElasticModel& model, const Load& load,
+                                const meshes::MeshInfo& info, const FrontResult& res,
+                                const FrontOptions& fo) const
+{
+  const auto& geo  = g;
+  auto        spec = front_morph_spec(info, res, fo, fp.real("ystar.compliance_delta") * h_eff,
+                                      [&geo](const Vec3& X) { return boundary_tangent(geo, X); });
+  spec.central     = fp.text("ystar.compliance_difference") == "central";
+  const auto mr    = morph_energy_release(model, mat, load, so, spec);
+  pt.G_compliance  = mr.G;
+  pt.Y_compliance  = scale * std::sqrt(E_prime * std::max(mr.G, 0.0));
+  pt.t_morph += mr.t_total;
+  if (!mr.converged)
+    pt.flags.push_back("solver_not_converged: a compliance morph solve");
+}
+
+// The same-topology virtual crack extension (ystar_morph.cpp): the check of int J ds.
+void Sweep::morph_check(AlphaPoint& pt, ElasticModel& model, const Load& load,
+                        const FrontResult& res, const FrontOptions& fo, double alpha) const
+{
+  MorphSpec ms;
+  ms.front      = fo.points;
+  ms.ring       = rings.back();
+  ms.delta      = fp.real("ystar.morph_delta") * h_eff;
+  ms.half_space = fo.half_space;
+  const auto& geo = g;
+  if (fo.edge_tangent) // the same extension as the domain integral's at the saw-cut edge
+    ms.edge_tangent = [&geo](const Vec3& X) { return boundary_tangent(geo, X); };
+  const bool ends = fp.integer("ystar.morph_ends") == 1;
+  double     cJw = 0, cw = 0;
+  for (const auto& f : res.points)
+  {
+    ms.weights.push_back(ends || !f.end_point ? 1.0 : 0.0);
+    cJw += ms.weights.back() * f.J.back() * f.weight;
+    cw += ms.weights.back() * f.weight;
+  }
+  pt.G_morph_ref = cJw / cw;
+  const auto mr  = morph_energy_release(model, mat, load, so, ms);
+  pt.G_morph     = mr.G;
+  pt.Y_morph     = scale * std::sqrt(E_prime * std::max(mr.G, 0.0));
+  pt.t_morph += mr.t_total;
+  if (!mr.converged)
+    pt.flags.push_back("solver_not_converged: a morphed solve");
+  log::info("ystar " + s.name + " alpha = " + std::to_string(alpha) + ": morph check G = " +
+            std::to_string(mr.G) + " J/m^2 vs the domain integral with the same q " +
+            std::to_string(pt.G_morph_ref) + " J/m^2 (" +
+            std::to_string(100 * (mr.G / pt.G_morph_ref - 1)) + " %; G_avg " +
+            std::to_string(pt.G_avg) + "), " + std::to_string(mr.n_moved) + " vertices moved");
+}
+
+// One crack length: mesh, solve under the Hertz strip, domain integrals along the front, the
+// three Y* of the front (energy-averaged, mid-thickness, mean K), flags, then the compliance
+// morph (or the VTU of the minimum, or the morph check).
+AlphaPoint Sweep::solve_at(double alpha, const std::string& name, bool write_vtu, bool local) const
+{
+  AlphaPoint pt;
+  pt.alpha                     = alpha;
+  pt.a                         = alpha * s.R;
+  pt.b                         = g.ligament_width(pt.a);
+  const auto             t0    = std::chrono::steady_clock::now();
+  const meshes::MeshInfo info  = mesh_at(pt, name, local);
+  ElasticModel           model(info.msh_path, int(fp.integer("fem.degree")), nref, local);
+  Load                   load;
+  load.profile    = Load::Profile::hertz;
+  load.force      = P * load_fraction(info.model);
+  load.half_width = b_load;
+  const auto&  st = model.solve(mat, load, so);
+  FrontOptions fo;
+  const double L    = info.model == meshes::Model::eighth ? 0.5 * pt.b : pt.b;
+  fo.points         = resample_polyline(info.fronts.at(0), front_point_count(L, h_eff));
+  fo.rings          = rings;
+  fo.half_space     = info.model != meshes::Model::full;
+  fo.ring_tolerance = fp.real("rings.tolerance");
+  if (fp.integer("rings.edge_slide") == 1)
+    fo.edge_tangent = saw_cut_edge_tangent(g);
+  const auto res       = domain_integrals(model, mat, fo);
+  pt.front             = res.points;
+  const std::size_t k0 = rings.size() >= 3 ? 1 : 0;
+  for (std::size_t k = k0; k < rings.size(); ++k)
+    pt.int_J += res.integrated_J[k] / double(rings.size() - k0);
+  pt.G_avg    = pt.int_J / res.length;
+  pt.Y_energy = scale * std::sqrt(E_prime * std::max(pt.G_avg, 0.0));
+  // mid-thickness: the front point nearest z = 0
+  std::size_t imid = 0;
+  double      wsum = 0, ksum = 0;
+  for (std::size_t i = 0; i < res.points.size(); ++i)
+  {
+    if (std::abs(res.points[i].x[2]) < std::abs(res.points[imid].x[2]))
+      imid = i;
+    wsum += res.points[i].weight;
+    ksum += res.points[i].weight * res.points[i].K_I_avg;
+    if (!res.points[i].end_point)
+      pt.ring_spread = std::max(pt.ring_spread, res.points[i].ring_spread);
+  }
+  pt.Y_mid      = scale * res.points[imid].K_J;
+  pt.Y_meanK    = scale * ksum / wsum;
+  pt.U_model    = model.strain_energy();
+  pt.n_dofs     = st.n_dofs;
+  pt.n_cells    = st.n_cells;
+  pt.iterations = st.iterations;
+  pt.converged  = st.converged;
+  pt.t_read = st.t_read, pt.t_setup = st.t_setup, pt.t_assemble = st.t_assemble;
+  pt.t_precondition = st.t_precondition, pt.t_solve = st.t_solve;
+  pt.t_integrals = res.t_integrals;
+  pt.amg_nodal   = st.amg_nodal;
+  flag_failures(pt, res, L, st.converged);
+  if (!write_vtu && compliance == "morph")
+    compliance_by_morph(pt, model, load, info, res, fo);
+  if (write_vtu)
+    model.write_vtu(vtu_path);
+  else if (morph)
+    morph_check(pt, model, load, res, fo, alpha);
+  pt.t_total = seconds_since(t0);
+  return pt;
+}
+
+// The earlier compliance definition (ystar.compliance = polyfit): G = 2 dU_model/dA_model
+// (Irwin-Kies, at fixed load) from a least-squares polynomial U(A) through the whole curve:
+// each crack length has its own mesh, and the mesh noise of U is of the order of
+// U(a + da) - U(a), so differences of neighbours are useless.
+void compliance_by_polyfit(YstarResult& out, const Sweep& sw, meshes::Model model)
+{
+  const std::size_t   n = out.curve.size();
+  std::vector<double> A(n), U(n);
+  double              am = 0, as = 0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    A[i] = model_crack_area(sw.g, model, out.curve[i].a);
+    U[i] = out.curve[i].U_model;
+    am += A[i] / n;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    as = std::max(as, std::abs(A[i] - am));
+  const int  deg = int(std::min<std::size_t>(4, n - 2));
+  const auto c   = polyfit_qr(A, U, deg, am, as); // QR, core/lsq.hpp
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double t  = (A[i] - am) / as;
+    double       dU = 0;
+    for (int r = 1; r <= deg; ++r)
+      dU += r * c[r] * std::pow(t, r - 1) / as;
+    out.curve[i].Y_compliance = sw.scale * std::sqrt(out.E_prime * std::max(2 * dU, 0.0));
+  }
+}
+
+// Y*_min of each definition: the fitted minimum of its curve (fit_minimum).
+void fit_minima(YstarResult& out)
+{
+  std::vector<double> al, ye, ym, yk, yc, ac;
+  for (const auto& p : out.curve)
+  {
+    al.push_back(p.alpha);
+    ye.push_back(p.Y_energy);
+    ym.push_back(p.Y_mid);
+    yk.push_back(p.Y_meanK);
+    if (p.Y_compliance > 0)
+    {
+      ac.push_back(p.alpha);
+      yc.push_back(p.Y_compliance);
+    }
+  }
+  out.minima = {fit_minimum(al, ye, "energy"),
+                fit_minimum(al, ym, "mid"),
+                fit_minimum(al, yk, "meanK"),
+                fit_minimum(ac, yc, "compliance")};
+  for (const auto& m : out.minima)
+    if (!m.interior)
+      log::warning("ystar " + out.specimen.name + ": the " + m.definition +
+                   " minimum is at the edge of the sampled alpha range (not a fitted minimum)");
+}
+} // namespace
+
+// Y*(alpha) under the STCA and its minimum (docs/fem-ystar.md): the sweep's shared set-up, the
+// alpha range, the crack lengths (shared out over MPI ranks or each distributed), the
+// compliance by polyfit where chosen, the fitted minima, and the VTU at alpha_m.
 YstarResult compute_ystar(const Specimen&     s,
                           const ParameterSet& fp,
                           const ParameterSet& mp,
@@ -113,172 +360,38 @@ YstarResult compute_ystar(const Specimen&     s,
 {
   const auto  t_all = std::chrono::steady_clock::now();
   YstarResult out;
-  out.specimen     = s;
-  const auto     g = meshes::ChevronGeometry::from_notch(s.R, s.B, s.a0(), s.a1());
-  const Material mat{fp.real("material.E"), fp.real("material.nu")};
+  out.specimen = s;
+  Sweep sw{s, fp, workdir, vtu_path, meshes::ChevronGeometry::of(s),
+           Material{fp.real("material.E"), fp.real("material.nu")}};
   out.P = fp.real("load.P") > 0 ? fp.real("load.P") : s.Pmax;
   if (!(out.P > 0))
     throw InputError("ystar: load.P = 0 and specimen " + s.name + " has no P_max");
-  out.contact =
-      hertz_line_contact(out.P, s.R, s.B, mat.E, mat.nu, fp.real("platen.E"), fp.real("platen.nu"));
-  out.E_prime          = mat.plane_strain_modulus();
-  out.nu               = mat.nu;
-  const double b_load  = out.contact.half_width * fp.real("load.patch_scale");
-  out.patch_half_width = b_load;
+  out.contact = hertz_line_contact(
+      out.P, s.R, s.B, sw.mat.E, sw.mat.nu, fp.real("platen.E"), fp.real("platen.nu"));
+  out.E_prime          = sw.mat.plane_strain_modulus();
+  out.nu               = sw.mat.nu;
+  sw.P                 = out.P;
+  sw.E_prime           = out.E_prime;
+  sw.b_load            = out.contact.half_width * fp.real("load.patch_scale");
+  out.patch_half_width = sw.b_load;
   const int    n_alpha = int(fp.integer("ystar.n_alpha"));
   const double margin  = fp.real("ystar.margin");
   if (n_alpha < 12)
     log::warning("ystar: n_alpha = " + std::to_string(n_alpha) + " < 12 (not a calibration)");
   std::filesystem::create_directories(workdir);
 
-  auto req_base            = meshes::mesh_request(mp, g);
-  req_base.crack           = meshes::CrackKind::straight;
-  req_base.load_half_width = b_load;
-  const int    nref        = int(fp.integer("fem.refinements"));
-  const double h_eff       = req_base.h_front / std::pow(2.0, nref);
-  const auto   rings =
-      default_rings(fp.real("rings.size_over_h") * h_eff, int(fp.integer("rings.n")));
-  const double  r_max = rings.back().r_out;
-  const double  scale = s.B * std::sqrt(s.D()) / out.P;
-  const SolverOptions so = ystar_solver_options(fp);
-
-  const bool        morph      = fp.integer("ystar.morph_check") == 1;
-  const std::string compliance = fp.text("ystar.compliance");
-  out.compliance_mode          = compliance;
-  // local = true: this rank alone meshes and solves (alpha-parallel runs)
-  const auto solve_at = [&](double alpha, const std::string& name, bool write_vtu, bool local)
-  {
-    AlphaPoint pt;
-    pt.alpha         = alpha;
-    pt.a             = alpha * s.R;
-    pt.b             = g.ligament_width(pt.a);
-    auto req         = req_base;
-    req.crack_length = pt.a;
-    req.msh_path     = (std::filesystem::path(workdir) / (name + ".msh")).string();
-    auto t0          = std::chrono::steady_clock::now();
-    // rank 0 writes the mesh, the others read its sidecar once it is there
-    meshes::MeshInfo info;
-    if (local || model_rank() == 0)
-      info = meshes::generate_ccnbd_mesh(req);
-    if (!local)
-    {
-      model_barrier();
-      if (model_rank() != 0)
-        info = meshes::read_mesh_info(meshes::sidecar_path(req.msh_path));
-    }
-    pt.t_mesh = seconds_since(t0);
-    ElasticModel model(info.msh_path, int(fp.integer("fem.degree")), nref, local);
-    Load         load;
-    load.profile    = Load::Profile::hertz;
-    load.force      = out.P * load_fraction(info.model);
-    load.half_width = b_load;
-    const auto&  st = model.solve(mat, load, so);
-    FrontOptions fo;
-    const double L       = info.model == meshes::Model::eighth ? 0.5 * pt.b : pt.b;
-    fo.points            = resample_polyline(info.fronts.at(0), front_point_count(L, h_eff));
-    fo.rings             = rings;
-    fo.half_space        = info.model != meshes::Model::full;
-    fo.ring_tolerance    = fp.real("rings.tolerance");
-    if (fp.integer("rings.edge_slide") == 1)
-      fo.edge_tangent = saw_cut_edge_tangent(g);
-    const auto res       = domain_integrals(model, mat, fo);
-    pt.front             = res.points;
-    const std::size_t k0 = rings.size() >= 3 ? 1 : 0;
-    for (std::size_t k = k0; k < rings.size(); ++k)
-      pt.int_J += res.integrated_J[k] / double(rings.size() - k0);
-    pt.G_avg    = pt.int_J / res.length;
-    pt.Y_energy = scale * std::sqrt(out.E_prime * std::max(pt.G_avg, 0.0));
-    // mid-thickness: the front point nearest z = 0
-    std::size_t imid = 0;
-    double      wsum = 0, ksum = 0;
-    for (std::size_t i = 0; i < res.points.size(); ++i)
-    {
-      if (std::abs(res.points[i].x[2]) < std::abs(res.points[imid].x[2]))
-        imid = i;
-      wsum += res.points[i].weight;
-      ksum += res.points[i].weight * res.points[i].K_I_avg;
-      if (!res.points[i].end_point)
-        pt.ring_spread = std::max(pt.ring_spread, res.points[i].ring_spread);
-    }
-    pt.Y_mid      = scale * res.points[imid].K_J;
-    pt.Y_meanK    = scale * ksum / wsum;
-    pt.U_model    = model.strain_energy();
-    pt.n_dofs     = st.n_dofs;
-    pt.n_cells    = st.n_cells;
-    pt.iterations = st.iterations;
-    pt.converged  = st.converged;
-    pt.t_read = st.t_read, pt.t_setup = st.t_setup, pt.t_assemble = st.t_assemble;
-    pt.t_precondition = st.t_precondition, pt.t_solve = st.t_solve;
-    pt.t_integrals = res.t_integrals;
-    pt.amg_nodal   = st.amg_nodal;
-    // where the method fails: flags, never silent
-    if (L < r_max)
-      pt.flags.push_back("front_too_short: front length " + std::to_string(L * 1e3) +
-                         " mm < outer ring radius " + std::to_string(r_max * 1e3) + " mm");
-    if (0.5 * (s.B - pt.b) < r_max)
-      pt.flags.push_back("near_alpha1: the front end is within one ring radius of the faces");
-    if (res.any_reaches_load_patch)
-      pt.flags.push_back("domain_reaches_load_patch");
-    if (res.any_reaches_kerf)
-      pt.flags.push_back("domain_reaches_notch_walls");
-    if (res.any_rings_disagree)
-      pt.flags.push_back("rings_disagree: spread " + std::to_string(100 * pt.ring_spread) + " %");
-    if (!st.converged)
-      pt.flags.push_back("solver_not_converged");
-    for (const auto& f : pt.flags)
-      log::warning("ystar " + s.name + " alpha = " + std::to_string(alpha) + ": " + f);
-    if (!write_vtu && compliance == "morph")
-    {
-      // compliance on one mesh family: G = -dPi/dA = (P^2/2) dC/dA by the same mesh morphed by
-      // +-delta along the crack, every front node advancing, the ends along the saw-cut edge
-      // (the second route of ccnbd front ystar, issue 26; Parks 1974, deLorenzi 1982)
-      auto spec    = front_morph_spec(info, res, fo, fp.real("ystar.compliance_delta") * h_eff,
-                                      [&g](const Vec3& X) { return boundary_tangent(g, X); });
-      spec.central = fp.text("ystar.compliance_difference") == "central";
-      const auto mr = morph_energy_release(model, mat, load, so, spec);
-      pt.G_compliance = mr.G;
-      pt.Y_compliance = scale * std::sqrt(out.E_prime * std::max(mr.G, 0.0));
-      pt.t_morph += mr.t_total;
-      if (!mr.converged)
-        pt.flags.push_back("solver_not_converged: a compliance morph solve");
-    }
-    if (write_vtu)
-      model.write_vtu(vtu_path);
-    else if (morph)
-    {
-      // same-topology virtual crack extension (ystar_morph.cpp): the check of int J ds
-      MorphSpec ms;
-      ms.front      = fo.points;
-      ms.ring       = rings.back();
-      ms.delta      = fp.real("ystar.morph_delta") * h_eff;
-      ms.half_space = fo.half_space;
-      if (fo.edge_tangent) // the same extension as the domain integral's at the saw-cut edge
-        ms.edge_tangent = [&g](const Vec3& X) { return boundary_tangent(g, X); };
-      const bool ends = fp.integer("ystar.morph_ends") == 1;
-      double     cJw = 0, cw = 0;
-      for (const auto& f : res.points)
-      {
-        ms.weights.push_back(ends || !f.end_point ? 1.0 : 0.0);
-        cJw += ms.weights.back() * f.J.back() * f.weight;
-        cw += ms.weights.back() * f.weight;
-      }
-      pt.G_morph_ref = cJw / cw;
-      const auto mr  = morph_energy_release(model, mat, load, so, ms);
-      pt.G_morph     = mr.G;
-      pt.Y_morph    = scale * std::sqrt(out.E_prime * std::max(mr.G, 0.0));
-      pt.t_morph    += mr.t_total;
-      if (!mr.converged)
-        pt.flags.push_back("solver_not_converged: a morphed solve");
-      log::info("ystar " + s.name + " alpha = " + std::to_string(alpha) + ": morph check G = " +
-                std::to_string(mr.G) + " J/m^2 vs the domain integral with the same q " +
-                std::to_string(pt.G_morph_ref) + " J/m^2 (" +
-                std::to_string(100 * (mr.G / pt.G_morph_ref - 1)) + " %; G_avg " +
-                std::to_string(pt.G_avg) + "), " +
-                std::to_string(mr.n_moved) + " vertices moved");
-    }
-    pt.t_total = seconds_since(t0);
-    return pt;
-  };
+  sw.req_base                 = meshes::mesh_request(mp, sw.g);
+  sw.req_base.crack           = meshes::CrackKind::straight;
+  sw.req_base.load_half_width = sw.b_load;
+  sw.nref                     = int(fp.integer("fem.refinements"));
+  sw.h_eff                    = sw.req_base.h_front / std::pow(2.0, sw.nref);
+  sw.rings = default_rings(fp.real("rings.size_over_h") * sw.h_eff, int(fp.integer("rings.n")));
+  sw.r_max = sw.rings.back().r_out;
+  sw.scale = s.B * std::sqrt(s.D()) / out.P;
+  sw.so    = ystar_solver_options(fp);
+  sw.morph               = fp.integer("ystar.morph_check") == 1;
+  sw.compliance          = fp.text("ystar.compliance");
+  out.compliance_mode    = sw.compliance;
 
   const double lo = fp.real("ystar.alpha_min") > 0 ? fp.real("ystar.alpha_min")
                                                    : s.alpha0 + margin * (s.alpha1 - s.alpha0);
@@ -308,7 +421,7 @@ YstarResult compute_ystar(const Specimen&     s,
     const double       alpha = n_alpha == 1 ? lo : lo + (hi - lo) * i / (n_alpha - 1.0);
     std::ostringstream name;
     name << s.name << "_alpha_" << std::fixed << std::setprecision(4) << alpha;
-    const AlphaPoint pt = solve_at(alpha, name.str(), false, split || serial);
+    const AlphaPoint pt = sw.solve_at(alpha, name.str(), false, split || serial);
     progress.update(++done);
     log::info("ystar " + s.name + ": alpha = " + std::to_string(alpha) +
               ", Y*_G = " + std::to_string(pt.Y_energy) + ", " + std::to_string(pt.n_dofs) +
@@ -318,59 +431,13 @@ YstarResult compute_ystar(const Specimen&     s,
   if (split) // every rank gets the whole curve, in alpha order
     out.curve = allgather_curve(mine);
   progress.finish();
-  // compliance check: G = 2 dU_model/dA_model (Irwin-Kies, at fixed load) from a least-squares
-  // polynomial U(A) through the whole curve: each crack length has its own mesh, and the mesh
-  // noise of U is of the order of U(a + da) - U(a), so differences of neighbours are useless.
-  const auto model = meshes::model_from_string(mp.text("mesh.model"));
-  if (compliance == "polyfit" && out.curve.size() >= 4)
-  {
-    const std::size_t   n = out.curve.size();
-    std::vector<double> A(n), U(n);
-    double              am = 0, as = 0;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      A[i] = model_crack_area(g, model, out.curve[i].a);
-      U[i] = out.curve[i].U_model;
-      am += A[i] / n;
-    }
-    for (std::size_t i = 0; i < n; ++i)
-      as = std::max(as, std::abs(A[i] - am));
-    const int                        deg = int(std::min<std::size_t>(4, n - 2));
-    const auto c = polyfit_qr(A, U, deg, am, as); // QR, core/lsq.hpp
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const double t  = (A[i] - am) / as;
-      double       dU = 0;
-      for (int r = 1; r <= deg; ++r)
-        dU += r * c[r] * std::pow(t, r - 1) / as;
-      out.curve[i].Y_compliance = scale * std::sqrt(out.E_prime * std::max(2 * dU, 0.0));
-    }
-  }
-  std::vector<double> al, ye, ym, yk, yc, ac;
-  for (const auto& p : out.curve)
-  {
-    al.push_back(p.alpha);
-    ye.push_back(p.Y_energy);
-    ym.push_back(p.Y_mid);
-    yk.push_back(p.Y_meanK);
-    if (p.Y_compliance > 0)
-    {
-      ac.push_back(p.alpha);
-      yc.push_back(p.Y_compliance);
-    }
-  }
-  out.minima = {fit_minimum(al, ye, "energy"),
-                fit_minimum(al, ym, "mid"),
-                fit_minimum(al, yk, "meanK"),
-                fit_minimum(ac, yc, "compliance")};
-  for (const auto& m : out.minima)
-    if (!m.interior)
-      log::warning("ystar " + s.name + ": the " + m.definition +
-                   " minimum is at the edge of the sampled alpha range (not a fitted minimum)");
+  if (sw.compliance == "polyfit" && out.curve.size() >= 4)
+    compliance_by_polyfit(out, sw, meshes::model_from_string(mp.text("mesh.model")));
+  fit_minima(out);
   if (!vtu_path.empty())
   {
     const auto t_vtu = std::chrono::steady_clock::now();
-    solve_at(out.minima[0].alpha_m, s.name + "_alpha_m", true, serial);
+    sw.solve_at(out.minima[0].alpha_m, s.name + "_alpha_m", true, serial);
     out.t_vtu = seconds_since(t_vtu);
   }
   out.vtu_path        = vtu_path;

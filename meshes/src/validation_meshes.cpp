@@ -2,6 +2,7 @@
 // under the mesh contract (mesh_contract.hpp); see validation_meshes.hpp for the references.
 #include "ccnbd/meshes/validation_meshes.hpp"
 
+#include "ccnbd/core/format.hpp"
 #include "ccnbd/meshes/gmsh_session.hpp"
 #include "ccnbd/meshes/mesh_info.hpp"
 #include "gmsh_recipe.hpp"
@@ -32,14 +33,6 @@ void require(bool ok, const std::string& what)
 {
   if (!ok)
     throw InputError("validation mesh: " + what);
-}
-
-std::string num(double v)
-{
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
 }
 
 int rectangle_y0(double x0, double x1, double z0, double z1)
@@ -228,8 +221,8 @@ MeshInfo make_penny_crack_mesh(const PennyCrackSpec& s0, const std::string& path
 {
   PennyCrackSpec s = s0;
   require(s.a > 0 && s.a < s.Rc,
-          "penny: crack radius a = " + num(s.a) + " m must lie in (0, Rc = " + num(s.Rc) + " m)");
-  require(s.H > s.a, "penny: half-height H = " + num(s.H) + " m must exceed a = " + num(s.a));
+          "penny: crack radius a = " + format_g(s.a, 6) + " m must lie in (0, Rc = " + format_g(s.Rc, 6) + " m)");
+  require(s.H > s.a, "penny: half-height H = " + format_g(s.H, 6) + " m must exceed a = " + format_g(s.a, 6));
   require(n_front >= 3, "penny: n_front_points = " + std::to_string(n_front) + " must be >= 3");
   if (s.h_front <= 0)
     s.h_front = s.a / 12;
@@ -282,10 +275,10 @@ MeshInfo make_edge_crack_mesh(const EdgeCrackSpec& s0, const std::string& path, 
 {
   EdgeCrackSpec s = s0;
   require(s.a > 0 && s.a <= 0.6 * s.W,
-          "edge crack: a = " + num(s.a) +
-              " m must lie in (0, 0.6 W] (Tada's range), W = " + num(s.W) + " m");
-  require(s.H >= s.W, "edge crack: half-height H = " + num(s.H) + " m must be >= W");
-  require(s.t > 0, "edge crack: thickness t = " + num(s.t) + " m must be positive");
+          "edge crack: a = " + format_g(s.a, 6) +
+              " m must lie in (0, 0.6 W] (Tada's range), W = " + format_g(s.W, 6) + " m");
+  require(s.H >= s.W, "edge crack: half-height H = " + format_g(s.H, 6) + " m must be >= W");
+  require(s.t > 0, "edge crack: thickness t = " + format_g(s.t, 6) + " m must be positive");
   require(n_front >= 2, "edge crack: n_front_points must be >= 2");
   if (s.h_front <= 0)
     s.h_front = s.a / 12;
@@ -333,10 +326,10 @@ make_brazilian_crack_mesh(const BrazilianCrackSpec& s0, const std::string& path,
 {
   BrazilianCrackSpec s = s0;
   require(s.a > 0 && s.a < 0.8 * s.R,
-          "brazilian: crack half-length a = " + num(s.a) + " m must lie in (0, 0.8 R)");
+          "brazilian: crack half-length a = " + format_g(s.a, 6) + " m must lie in (0, 0.8 R)");
   require(s.patch_half_width > 0 && s.patch_half_width < 0.3 * s.R,
-          "brazilian: patch_half_width = " + num(s.patch_half_width) + " m must lie in (0, 0.3 R)");
-  require(s.B > 0, "brazilian: thickness B = " + num(s.B) + " m must be positive");
+          "brazilian: patch_half_width = " + format_g(s.patch_half_width, 6) + " m must lie in (0, 0.3 R)");
+  require(s.B > 0, "brazilian: thickness B = " + format_g(s.B, 6) + " m must be positive");
   if (s.h_front <= 0)
     s.h_front = s.a / 10;
   if (s.h_global <= 0)
@@ -394,15 +387,15 @@ MeshInfo make_scb_mesh(const ScbSpec& s0, const std::string& path, int n_front)
 {
   ScbSpec s = s0;
   require(s.R > 0 && s.B > 0,
-          "scb: R = " + num(s.R) + " m and B = " + num(s.B) + " m must be positive");
+          "scb: R = " + format_g(s.R, 6) + " m and B = " + format_g(s.B, 6) + " m must be positive");
   require(s.a > 0 && s.a < 0.8 * s.R,
-          "scb: notch length a = " + num(s.a) + " m must lie in (0, 0.8 R)");
+          "scb: notch length a = " + format_g(s.a, 6) + " m must lie in (0, 0.8 R)");
   require(s.S > s.support_half_width && s.S + s.support_half_width < s.R,
-          "scb: support half-span S = " + num(s.S) +
+          "scb: support half-span S = " + format_g(s.S, 6) +
               " m must lie in (support_half_width, R - "
               "support_half_width)");
   require(s.patch_half_width > 0 && s.patch_half_width < 0.3 * s.R,
-          "scb: patch_half_width = " + num(s.patch_half_width) + " m must lie in (0, 0.3 R)");
+          "scb: patch_half_width = " + format_g(s.patch_half_width, 6) + " m must lie in (0, 0.3 R)");
   require(s.support_half_width > 0, "scb: support_half_width must be positive");
   require(n_front >= 2, "scb: n_front_points must be >= 2");
   if (s.h_front <= 0)

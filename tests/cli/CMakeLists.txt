@@ -85,7 +85,7 @@ ccnbd_cli_test(dem_run_help RC 0 OUT "force_displacement.csv.*--out.*--threads.*
 ccnbd_cli_test(dem_run_missing_scene RC nonzero OUT "does not exist"
                CMD dem run ${work}/none.toml --out ${work}/dem_run_missing_scene)
 ccnbd_cli_test(ystar_help RC 0 OUT "Y\\*\\(alpha\\).*--specimens.*--convergence" CMD ystar --help)
-ccnbd_cli_test(ystar_unknown_specimen RC 2 OUT "--specimen 'C-99' is not in"
+ccnbd_cli_test(ystar_unknown_specimen RC 2 OUT "--specimen: value 'C-99' is not in .*valid: C-1, C-8"
                NOFILE ${work}/ystar_unknown_specimen/out
                CMD ystar --specimens ${data}/dazhou-ccnbd.csv --specimen C-99
                    --out ${work}/ystar_unknown_specimen/out)

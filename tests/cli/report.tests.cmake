@@ -45,7 +45,7 @@ ccnbd_cli_test(report_bad_dem_resolution RC 2
                    ${report_runs} --dem-resolution ${report_fx}/c8.csv
                    --out ${work}/report_bad_dem_resolution/out)
 ccnbd_cli_test(report_dem_run_unknown_specimen RC 2
-               OUT "--dem-run: specimen 'C-9' is not in .*c8.csv"
+               OUT "--dem-run: value 'C-9' is not in .*c8.csv"
                NOFILE ${work}/report_dem_run_unknown_specimen/out
                CMD report --specimens ${report_fx}/c8.csv --reference ${data}/reference-kic.csv
                    --dem-run C-9=${report_fx}/dem-C-8 --out ${work}/report_dem_run_unknown_specimen/out)

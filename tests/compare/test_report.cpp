@@ -115,7 +115,7 @@ Method fixture_gmethod()
   m.paper_key = "g_method";
   m.run       = [](const Specimen& s, const MethodContext& ctx) {
     const std::string dir = fixture + "/dem-C-8", gdir = ctx.out_dir + "/gmethod-" + s.name;
-    const auto        g   = meshes::ChevronGeometry::from_notch(s.R, s.B, s.a0(), s.a1());
+    const auto        g   = meshes::ChevronGeometry::of(s);
     GMethodOptions    go;
     go.E = 3.66e9, go.nu = 0.28, go.elastic_source = "test";
     const auto gm = run_gmethod(read_ae_events(dir + "/ae_events.csv"),

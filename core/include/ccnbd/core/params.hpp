@@ -85,4 +85,14 @@ private:
   std::map<std::string, std::size_t> index_;
   std::string                        title_;
 };
+
+/// Command-line overrides "key=value" (`--set`, the report's `--isok-set`, ...): keys of section
+/// mesh go to `mesh`, the others to `main`, each validated as in a file (ParameterSet::set with
+/// `option` as the place). Returns the keys in order. InputError naming `option`, the entry and
+/// `example` (when given) for an entry that is not key=value.
+std::vector<std::string> apply_key_values(const std::vector<std::string>& sets,
+                                          ParameterSet&                   main,
+                                          ParameterSet&                   mesh,
+                                          const std::string&              option,
+                                          const std::string&              example = "");
 } // namespace ccnbd

@@ -44,6 +44,10 @@ struct SpecimenSet
   std::vector<std::string> kic_methods;  ///< in column order
   std::vector<std::string> comments;     ///< the '#' lines (source of the data)
   std::string              path;
+
+  /// The specimen called `name`. Otherwise InputError "WHERE: value 'NAME' is not in PATH
+  /// (valid: A, B, ...)", `where` naming the option or key that gave the name.
+  const Specimen& find(const std::string& name, const std::string& where) const;
 };
 
 /// Reads and validates a specimen file. Throws InputError naming file, line, field, value and

@@ -17,11 +17,21 @@ namespace ccnbd::dem
 /// Material keys (particle.*, bond.*) plus the scene keys.
 ParameterSet scene_parameters();
 
+/// The specimen of a scene (key scene.shape).
+enum class SceneShape
+{
+  ccnbd,     ///< the chevron-notched disc of a specimen file
+  brazilian, ///< the disc without its notch
+  ucs        ///< a cylinder loaded on its flat ends
+};
+/// "ccnbd", "brazilian" or "ucs", as scene.shape spells it.
+std::string to_string(SceneShape s);
+
 struct Scene
 {
   ParameterSet params{"scene"};
   std::string  path;
-  std::string  shape; ///< ccnbd, brazilian or ucs
+  SceneShape   shape = SceneShape::ccnbd;
   Material     material;
   double       R = 0, B = 0, L = 0; ///< disc radius/thickness or cylinder radius/length [m]
   std::optional<meshes::ChevronGeometry> chevron;

@@ -176,6 +176,9 @@ public:
   void load(std::istream& is);
 
 private:
+  /// The checkpoint's fields in file order, written once for save() and load()
+  /// (simulation_state.cpp): `Self` is the (const) Simulation, `Archive` a writer or a reader.
+  template <class Self, class Archive> static void visit_state(Self& s, Archive& ar);
   void rebuild_contacts();
   void build_contact_adjacency();
   void build_bond_adjacency();

@@ -3,6 +3,7 @@
 // Not for use outside the cohesive model.
 #pragma once
 
+#include "ccnbd/core/format.hpp"
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/output.hpp"
 #include "ccnbd/fem/cohesive.hpp"
@@ -59,13 +60,6 @@ struct LigamentFace
   std::size_t                          q0       = 0; ///< offset into the per-point arrays
 };
 
-inline std::string num(double v)
-{
-  std::ostringstream os;
-  os.precision(4);
-  os << v;
-  return os.str();
-}
 } // namespace cohesive_detail
 
 struct CohesiveModel::Impl

@@ -13,6 +13,8 @@
 // The saw penetration depth h (from each face along z) is h = Rs - (zc - B/2).
 #pragma once
 
+#include "ccnbd/core/specimen.hpp"
+
 namespace ccnbd::meshes
 {
 struct ChevronGeometry
@@ -27,6 +29,8 @@ struct ChevronGeometry
   /// From (R, B, a0, a1): derives Rs and zc. Throws GeometryError for a1 >= R, a0 >= a1,
   /// non-positive values, or a notch that puts the saw centre inside the disc (zc < B/2).
   static ChevronGeometry from_notch(double R, double B, double a0, double a1);
+  /// The notch of a specimen of a specimen file: from_notch(R, B, a0, a1).
+  static ChevronGeometry of(const Specimen& s) { return from_notch(s.R, s.B, s.a0(), s.a1()); }
 
   /// The inverse: from (R, B, Rs, cut depth h per face). Throws GeometryError when the cut does
   /// not pass mid-thickness (h <= B/2, no a0), h > Rs, or the cut reaches the rim (a1 >= R).

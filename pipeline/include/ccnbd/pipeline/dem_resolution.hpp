@@ -3,6 +3,7 @@
 #pragma once
 
 #include "ccnbd/compare/gmethod.hpp"
+#include "ccnbd/core/dem_run_contract.hpp"
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/log.hpp"
 #include "ccnbd/dem/scene.hpp"
@@ -13,14 +14,14 @@
 #include <fstream>
 #include <string>
 
-namespace ccnbd::cli
+namespace ccnbd::pipeline
 {
 // The particle size of a DEM run and the energy a clean cut through its packing releases
 // (compare::clean_cut_fracture_energy): null unless DIR has used_parameters.toml and a
 // summary.json with the packing's solid fraction and coordination number.
 inline nlohmann::json resolution_of_run(const std::string& dir)
 {
-  const auto params = dir + "/used_parameters.toml", summary = dir + "/summary.json";
+  const auto params = dem_run::path(dir, dem_run::used_parameters), summary = dem_run::path(dir, dem_run::summary_json);
   if (!std::filesystem::exists(params) || !std::filesystem::exists(summary))
     return nullptr;
   std::ifstream in(summary);
@@ -55,4 +56,4 @@ inline nlohmann::json resolution_of_run(const std::string& dir)
                    "(docs/gmethod-study.md)"}};
 }
 
-} // namespace ccnbd::cli
+} // namespace ccnbd::pipeline

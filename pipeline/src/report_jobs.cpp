@@ -4,7 +4,7 @@
 // the FEM stages use MPI and Trilinos on MPI_COMM_WORLD, which two threads must not share. A
 // stage's result depends only on its inputs (cache key), so the report is the same whatever N.
 // Registers no command.
-#include "report_stages.hpp"
+#include "ccnbd/pipeline/report_stages.hpp"
 
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/log.hpp"
@@ -17,7 +17,7 @@
 
 extern char** environ;
 
-namespace ccnbd::cli::report_stage
+namespace ccnbd::pipeline::report_stage
 {
 namespace
 {
@@ -88,4 +88,4 @@ std::vector<std::string> run_report_workers(const std::vector<std::string>& spec
     wait_one();
   return failed;
 }
-} // namespace ccnbd::cli::report_stage
+} // namespace ccnbd::pipeline::report_stage

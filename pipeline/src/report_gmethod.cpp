@@ -1,8 +1,9 @@
 // The DEM G-method stage of `ccnbd report` (issues 4, 6 and 26; docs/report.md "The DEM
 // material and the seeds"): the material (calibrated or the scene's own), the runs of the
 // packing seeds, the G-method on each, the cell's mean K_IC with its 95 % interval, and the flags.
-#include "dem_resolution.hpp"
-#include "report_stages.hpp"
+#include "ccnbd/pipeline/dem_resolution.hpp"
+#include "ccnbd/core/dem_run_contract.hpp"
+#include "ccnbd/pipeline/report_stages.hpp"
 
 #include "ccnbd/compare/gmethod_decomposition.hpp"
 #include "ccnbd/compare/gmethod_run.hpp"
@@ -20,7 +21,7 @@
 #include <cmath>
 #include <filesystem>
 
-namespace ccnbd::cli::report_stage
+namespace ccnbd::pipeline::report_stage
 {
 namespace
 {
@@ -37,13 +38,13 @@ void dem_run_flags(compare::MethodResult& r,
       summary.value("energy", nlohmann::json::object()).value("imbalance_over_E_w_worst", 0.0);
   if (imb > 0.02)
     r.flag("energy imbalance",
-           tag + path + ": energy books close only to " + num(100 * imb) +
+           tag + path + ": energy books close only to " + format_g(100 * imb, 4) +
                " % of the boundary work (> 2 %)");
-  const double dt  = summary.value("time_step_s", 0.0),
-               dtc = summary.value("critical_time_step_s", 0.0);
+  const double dt  = summary.value(dem_run::key::time_step, 0.0),
+               dtc = summary.value(dem_run::key::critical_time_step, 0.0);
   if (dt > 0 && dtc > 0 && dt > dtc)
     r.flag("unstable DEM step",
-           tag + path + ": time step " + num(dt) + " s above the critical " + num(dtc) + " s");
+           tag + path + ": time step " + format_g(dt, 4) + " s above the critical " + format_g(dtc, 4) + " s");
   const std::string stop = summary.value("stop_reason", std::string());
   if (!stop.empty() && stop.find("post-peak") == std::string::npos)
     r.flag("DEM stop", tag + path + ": the run stopped before the post-peak criterion: " + stop);
@@ -64,12 +65,12 @@ void material_flags(compare::MethodResult& r,
                     const std::string&     path)
 {
   const std::string mean = "the DEM peak force (mean of " + std::to_string(n) + " seed" +
-                           (n > 1 ? "s" : "") + ") " + num(pmean) + " N";
+                           (n > 1 ? "s" : "") + ") " + format_g(pmean, 4) + " N";
   if (!mat.calibrated)
   {
     r.flag("uncalibrated material",
            path + ": the scene's own micro-parameters, not calibrated to this rock: " + mean +
-               " against the test's " + num(s.Pmax) + " N");
+               " against the test's " + format_g(s.Pmax, 4) + " N");
     return;
   }
   const auto& c       = *mat.calibrated;
@@ -77,8 +78,8 @@ void material_flags(compare::MethodResult& r,
   const double limit  = own ? 0.02 : 0.10;
   if (pmean > 0 && std::abs(pmean / s.Pmax - 1) > limit)
     r.flag(own ? "calibration not reproduced" : "P_max off the test",
-           path + ": " + mean + " differs from the test's " + num(s.Pmax) + " N by " +
-               num(100 * (pmean / s.Pmax - 1)) + " % (> " + num(100 * limit) + " %" +
+           path + ": " + mean + " differs from the test's " + format_g(s.Pmax, 4) + " N by " +
+               format_g(100 * (pmean / s.Pmax - 1), 4) + " % (> " + format_g(100 * limit, 4) + " %" +
                (own ? ", the calibration target" : ", a prediction of the calibrated material") +
                ")");
 }
@@ -152,7 +153,7 @@ CachedRun cached_dem_run(const std::string& scene_text,
                          const std::string& what)
 {
   CachedRun run{cache_dir + "/dem-" + tag, cache_dir + "/scene-" + tag + ".toml"};
-  run.cached = fs::exists(run.dir + "/summary.json");
+  run.cached = fs::exists(dem_run::path(run.dir, dem_run::summary_json));
   if (run.cached)
   {
     log::info("report: " + what + " reused from " + run.dir);
@@ -201,19 +202,19 @@ SeedRun run_seed(const Specimen&               s,
     run.scene_file        = c.scene_file;
     run.cached            = c.cached;
   }
-  run.summary_path = run.dir + "/summary.json";
+  run.summary_path = dem_run::path(run.dir, dem_run::summary_json);
   run.summary      = nlohmann::json::parse(read_text_file(run.summary_path, "DEM summary"));
   run.seed         = run.summary.value("seed", seed);
-  const auto g     = meshes::ChevronGeometry::from_notch(s.R, s.B, s.a0(), s.a1());
+  const auto g     = meshes::ChevronGeometry::of(s);
   compare::GMethodOptions go;
   go.E              = mat.E;
   go.nu             = mat.nu;
   go.elastic_source = mat.elastic_source;
   go.resolution     = resolution_of_run(run.dir);
-  const auto events = compare::read_ae_events(run.dir + "/ae_events.csv");
+  const auto events = compare::read_ae_events(dem_run::path(run.dir, dem_run::ae_events_csv));
   const auto energy = [&](bool subtract_damping) {
     return compare::read_energy_samples(
-        run.dir + "/energy.csv", run.dir + "/force_displacement.csv", subtract_damping);
+        dem_run::path(run.dir, dem_run::energy_csv), dem_run::path(run.dir, dem_run::force_displacement_csv), subtract_damping);
   };
   run.gm = compare::run_gmethod(events, energy(go.subtract_damping), g, go);
   // The modelling choice the G-method's K_IC depends on most: whether the work of the DEM's
@@ -270,13 +271,13 @@ DemMaterial dem_material(const std::string&    file,
   const auto& c = *m.calibrated;
   if (!(c.youngs_modulus > 0) || !(c.poisson_ratio > 0 && c.poisson_ratio < 0.5))
     throw InputError(file + ": the calibration's UCS run gave no E and nu (reached_youngs_modulus "
-                     "= " + num(c.youngs_modulus) + ", reached_poisson_ratio = " +
-                     num(c.poisson_ratio) + "): calibrate with a modulus scene");
+                     "= " + format_g(c.youngs_modulus, 4) + ", reached_poisson_ratio = " +
+                     format_g(c.poisson_ratio, 4) + "): calibrate with a modulus scene");
   m.E              = c.youngs_modulus;
   m.nu             = c.poisson_ratio;
   m.elastic_source = "the calibrated material's own UCS run (" + c.modulus_scene + "): E " +
-                     (c.target_youngs_modulus > 0 ? "calibrated to " + num(c.target_youngs_modulus / 1e9) + " GPa" : "not a target") +
-                     ", nu " + (c.target_poisson_ratio > 0 ? "calibrated to " + num(c.target_poisson_ratio) : "not a target");
+                     (c.target_youngs_modulus > 0 ? "calibrated to " + format_g(c.target_youngs_modulus / 1e9, 4) + " GPa" : "not a target") +
+                     ", nu " + (c.target_poisson_ratio > 0 ? "calibrated to " + format_g(c.target_poisson_ratio, 4) : "not a target");
   return m;
 }
 
@@ -302,8 +303,8 @@ BrazilianStrength dem_brazilian_strength(const std::string& scene_path,
   BrazilianStrength b;
   b.run_dir     = run.dir;
   const auto sc = dem::read_scene(run.scene_file);
-  const auto j  = nlohmann::json::parse(read_text_file(b.run_dir + "/summary.json", "DEM summary"));
-  b.peak_force  = j.at("peak_force_N").get<double>();
+  const auto j  = nlohmann::json::parse(read_text_file(dem_run::path(b.run_dir, dem_run::summary_json), "DEM summary"));
+  b.peak_force  = j.at(dem_run::key::peak_force).get<double>();
   b.seed        = j.value("seed", -1L);
   b.D           = 2 * sc.R;
   b.B           = sc.B;
@@ -335,10 +336,10 @@ compare::Method dem_gmethod(const std::string&                 scene_path,
     sp.parse_file(scene_path);
     base_seed       = sp.integer("scene.seed");
     const double jr = sp.real("platen.jaw_radius_ratio"), fw = sp.real("platen.flat_width");
-    load_model      = jr > 1 ? "curved jaws of " + num(jr) +
+    load_model      = jr > 1 ? "curved jaws of " + format_g(jr, 4) +
                                    " R (not the ISRM method's flat platens; chosen by "
                                    "measurement, docs/dem-calibration.md \"The load model\")"
-                    : fw > 0 ? "rigid flat walls on loading flats " + num(1e3 * fw) + " mm wide"
+                    : fw > 0 ? "rigid flat walls on loading flats " + format_g(1e3 * fw, 4) + " mm wide"
                              : "rigid flat walls on the round disc";
   }
   std::string material = "the scene's own (uncalibrated) micro-parameters";
@@ -348,8 +349,8 @@ compare::Method dem_gmethod(const std::string&                 scene_path,
     const auto  target = [](const char* what, double t, double v, double e, const char* unit,
                            double scale)
     {
-      return t > 0 ? std::string(what) + " " + num(t / scale) + unit + " reached " +
-                         num(v / scale) + unit + " (" + num(100 * e) + " %)"
+      return t > 0 ? std::string(what) + " " + format_g(t / scale, 4) + unit + " reached " +
+                         format_g(v / scale, 4) + unit + " (" + format_g(100 * e, 4) + " %)"
                    : std::string(what) + " not a target";
     };
     material = "the calibrated material " + mat.file + " (" +
@@ -362,13 +363,13 @@ compare::Method dem_gmethod(const std::string&                 scene_path,
                "; " +
                target("nu", c.target_poisson_ratio, c.poisson_ratio, c.error_poisson_ratio, "",
                       1) +
-               "; tolerance " + num(100 * c.tolerance) + " %, " + std::to_string(c.iterations) +
+               "; tolerance " + format_g(100 * c.tolerance, 4) + " %, " + std::to_string(c.iterations) +
                " iteration" + (c.iterations > 1 ? "s" : "") + ")";
   }
   m.source = "ccnbd dem run " + scene_path + " (specimen swapped in; load model: " +
              (load_model.empty() ? std::string("not read") : load_model) + ") with " + material +
              ", seeds " + std::to_string(base_seed) + "-" + std::to_string(base_seed + seeds - 1) +
-             ", then ccnbd gmethod with E = " + num(mat.E / 1e9) + " GPa, nu = " + num(mat.nu) +
+             ", then ccnbd gmethod with E = " + format_g(mat.E / 1e9, 4) + " GPa, nu = " + format_g(mat.nu, 4) +
              " (" + mat.elastic_source + "), E_s without the damping work; mean over the "
              "seeds, 95 % interval";
   for (const auto& [name, dir] : given_runs)
@@ -391,18 +392,18 @@ compare::Method dem_gmethod(const std::string&                 scene_path,
       r.artifacts["scene"] = first.scene_file;
     add_artifacts(r,
                   first.dir,
-                  {{"parameters", "used_parameters.toml"},
-                   {"summary_json", "summary.json"},
-                   {"energy_csv", "energy.csv"},
-                   {"ae_events_csv", "ae_events.csv"},
-                   {"force_displacement_csv", "force_displacement.csv"}});
+                  {{"parameters", dem_run::used_parameters},
+                   {"summary_json", dem_run::summary_json},
+                   {"energy_csv", dem_run::energy_csv},
+                   {"ae_events_csv", dem_run::ae_events_csv},
+                   {"force_displacement_csv", dem_run::force_displacement_csv}});
     r.artifacts["run_dir"] = first.dir;
     add_artifacts(r,
                   first.gdir,
-                  {{"gmethod_json", "gmethod.json"},
-                   {"fronts_csv", "fronts.csv"},
-                   {"energy_area_csv", "energy_area.csv"},
-                   {"critical_front_csv", "critical_front.csv"}});
+                  {{"gmethod_json", dem_run::gmethod_json},
+                   {"fronts_csv", dem_run::fronts_csv},
+                   {"energy_area_csv", dem_run::energy_area_csv},
+                   {"critical_front_csv", dem_run::critical_front_csv}});
     nlohmann::json      per_seed = nlohmann::json::array();
     std::vector<double> kv, ku, pv, kd;
     for (const auto& x : runs)
@@ -415,7 +416,7 @@ compare::Method dem_gmethod(const std::string&                 scene_path,
       per_seed.push_back(
           {{"seed", x.seed},
            {"run_dir", x.dir},
-           {"peak_force_N", x.summary.value("peak_force_N", 0.0)},
+           {"peak_force_N", x.summary.value(dem_run::key::peak_force, 0.0)},
            {"G_J_per_m2", reg.G_mean},
            {"G_standard_uncertainty_J_per_m2", reg.G_se},
            {"G_sd_over_groups_J_per_m2", reg.G_sd},
@@ -434,7 +435,7 @@ compare::Method dem_gmethod(const std::string&                 scene_path,
            {"parts", parts_json(x)},
            {"wall_s", x.summary.value("wall_seconds", 0.0)},
            {"cached", x.cached}});
-      pv.push_back(x.summary.value("peak_force_N", 0.0));
+      pv.push_back(x.summary.value(dem_run::key::peak_force, 0.0));
       if (!reg.groups.empty())
         kv.push_back(x.kic), ku.push_back(x.kic_u), kd.push_back(x.kic_other_damping);
     }
@@ -491,4 +492,4 @@ compare::Method dem_gmethod(const std::string&                 scene_path,
   };
   return m;
 }
-} // namespace ccnbd::cli::report_stage
+} // namespace ccnbd::pipeline::report_stage

@@ -2,8 +2,10 @@
 // owner's library entry point at the report's level, caches its result by input hash (a failure
 // too: it is deterministic), and returns a compare::MethodResult with flags, details and the
 // front it calls critical (Fig. 9). Registers no command.
-#include "report_stages.hpp"
+#include "ccnbd/pipeline/report_stages.hpp"
+#include "ccnbd/core/dem_run_contract.hpp"
 
+#include "ccnbd/core/format.hpp"
 #include "ccnbd/compare/kic.hpp"
 #include "ccnbd/core/csv.hpp"
 #include "ccnbd/core/error.hpp"
@@ -29,27 +31,11 @@
 #include <functional>
 #include <sstream>
 
-namespace ccnbd::cli::report_stage
+namespace ccnbd::pipeline::report_stage
 {
 namespace
 {
 namespace fs = std::filesystem;
-
-// key=value of --isok-set / --cohesive-set: mesh.* to the mesh parameters, the rest to `p`.
-void apply_sets(const std::vector<std::string>& sets,
-                ParameterSet&                   p,
-                ParameterSet&                   mesh,
-                const std::string&              option)
-{
-  for (const auto& kv : sets)
-  {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw InputError(option + " '" + kv + "': expected key=value");
-    const std::string key = kv.substr(0, eq);
-    (key.rfind("mesh.", 0) == 0 ? mesh : p).set(key, kv.substr(eq + 1), option);
-  }
-}
 
 // A full-thickness front (x_m, z_m), the crack-front format of meshes::read_front_csv.
 std::string polyline_csv(const std::vector<std::array<double, 2>>& pts)
@@ -60,11 +46,6 @@ std::string polyline_csv(const std::vector<std::array<double, 2>>& pts)
   for (const auto& p : pts)
     os << p[0] << "," << p[1] << "\n";
   return os.str();
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t0)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 // The iso-K family of one specimen at `alphas`, written into `dir` as isok.json (the family),
@@ -95,22 +76,22 @@ nlohmann::json compute_isok(const Specimen&            s,
                      {"reason",
                       "the smallest iso-K Y* is at the edge of the sampled areas "
                       "(alpha_eq " +
-                          num(b.alpha_equivalent) + "), not fitted"}});
+                          format_g(b.alpha_equivalent, 4) + "), not fitted"}});
   for (const auto& m : fam.members)
     if (!m.front.converged)
       flags.push_back(
           {{"flag", "iso-K not converged"},
            {"reason",
-            "alpha_eq " + num(m.alpha_equivalent) + ": K non-uniformity " +
-                num(100 * m.front.residual_fit) + " % after " + std::to_string(m.front.iterations) +
-                " solves (tolerance " + num(100 * fp.real("isok.tolerance")) + " %)" +
+            "alpha_eq " + format_g(m.alpha_equivalent, 4) + ": K non-uniformity " +
+                format_g(100 * m.front.residual_fit, 4) + " % after " + std::to_string(m.front.iterations) +
+                " solves (tolerance " + format_g(100 * fp.real("isok.tolerance"), 4) + " %)" +
                 (m.front.stalled ? ", stalled" : "")}});
   for (const auto& [a, why] : fam.skipped)
     flags.push_back({{"flag", "iso-K area not reached"},
-                     {"reason", "alpha_eq " + num(a) + " left out of the fit: " + why}});
+                     {"reason", "alpha_eq " + format_g(a, 4) + " left out of the fit: " + why}});
   for (const auto& w : b.result.flags)
     flags.push_back({{"flag", w.substr(0, w.find(':'))},
-                     {"reason", "alpha_eq " + num(b.alpha_equivalent) + ": " + w}});
+                     {"reason", "alpha_eq " + format_g(b.alpha_equivalent, 4) + ": " + w}});
   std::vector<std::array<double, 2>> front;
   for (const auto& p : b.result.front)
     front.push_back({p[0], p[1]});
@@ -130,7 +111,7 @@ nlohmann::json compute_isok(const Specimen&            s,
                       {"wall_s", seconds_since(t0)}};
   write_json_summary(dir + "/isok.json", fem::to_json(fam), "ccnbd report");
   write_file_atomic(dir + "/front_K.csv", fem::front_K_csv({b.result}, setup.scale));
-  write_file_atomic(dir + "/critical_front.csv", polyline_csv(front));
+  write_file_atomic(dem_run::path(dir, dem_run::critical_front_csv), polyline_csv(front));
   return j;
 }
 
@@ -241,7 +222,7 @@ nlohmann::json consistency_over_seeds(const Specimen&              s,
   std::vector<int>                 peak_windows;
   for (const auto& run : dem.details["seeds"])
   {
-    const double a = run.value("peak_alpha_equivalent", 0.0), P = run.value("peak_force_N", 0.0);
+    const double a = run.value("peak_alpha_equivalent", 0.0), P = run.value(dem_run::key::peak_force, 0.0);
     const double kg = run.value("kic_plane_strain_Pa_sqrt_m", 0.0);
     const double y  = stca_ystar_at(yj, a) * (1 + curvature);
     if (!(y > 0) || !(kg > 0))
@@ -332,11 +313,11 @@ void check_levels(const std::vector<std::string>& curved,
                   const CohesiveLevel&            cohesive)
 {
   ParameterSet cf = fem::curved_front_parameters(), cfm = fem::ystar_mesh_parameters();
-  apply_sets(curved, cf, cfm, "--curved-set");
+  apply_key_values(curved, cf, cfm, "--curved-set");
   ParameterSet fp = fem::isok_parameters(), mp = fem::ystar_mesh_parameters();
-  apply_sets(isok.sets, fp, mp, "--isok-set");
+  apply_key_values(isok.sets, fp, mp, "--isok-set");
   ParameterSet cp = fem::cohesive_parameters(), cm = meshes::ccnbd_mesh_parameters();
-  apply_sets(cohesive.sets, cp, cm, "--cohesive-set");
+  apply_key_values(cohesive.sets, cp, cm, "--cohesive-set");
 }
 
 // Our FEM with the DEM's curved critical front (docs/fem-curved.md): Y* of the G-method's
@@ -368,7 +349,7 @@ compare::Method fem_curved_stage(const std::vector<std::string>& sets)
     fem::ensure_mpi();
     ParameterSet fp = fem::curved_front_parameters();
     ParameterSet mp = fem::ystar_mesh_parameters();
-    apply_sets(sets, fp, mp, "--curved-set");
+    apply_key_values(sets, fp, mp, "--curved-set");
     const std::string key =
         fnv1a(fp.to_string() + mp.to_string() + specimen_row(s) +
               read_text_file(front_csv, "DEM critical front") + version_string());
@@ -407,7 +388,7 @@ compare::Method fem_curved_stage(const std::vector<std::string>& sets)
     if (dem->details.contains("seeds") && !dem->details["seeds"].empty())
     {
       const auto&  run   = dem->details["seeds"][0];
-      const double p_run = run.value("peak_force_N", 0.0), k_g = run.value("kic_plane_strain_Pa_sqrt_m", 0.0);
+      const double p_run = run.value(dem_run::key::peak_force, 0.0), k_g = run.value("kic_plane_strain_Pa_sqrt_m", 0.0);
       const double k_lefm = compare::kic_from_ystar(p_run, s.B, s.D(), r.ystar);
       r.details["same_run_check"] = {
           {"seed", run.value("seed", -1L)},
@@ -442,7 +423,7 @@ compare::Method fem_isok_stage(const IsoKLevel& level)
   m.key    = "fem_isok";
   m.label  = "our FEM, iso-K front";
   m.source = "iso-K family (ccnbd front isok, P2, 1/8 model, default front mesh) at " +
-             std::to_string(level.n_areas) + " crack areas " + num(level.spacing) +
+             std::to_string(level.n_areas) + " crack areas " + format_g(level.spacing, 4) +
              " apart in alpha centred on the STCA alpha_m; Y*_min,iso (fitted over the areas), "
              "then Eq. 1";
   if (!level.sets.empty())
@@ -455,7 +436,7 @@ compare::Method fem_isok_stage(const IsoKLevel& level)
   {
     ParameterSet fp = fem::isok_parameters();
     ParameterSet mp = fem::ystar_mesh_parameters();
-    apply_sets(level.sets, fp, mp, "--isok-set");
+    apply_key_values(level.sets, fp, mp, "--isok-set");
     double centre = 0.5 * (fp.real("isok.alpha_min") + fp.real("isok.alpha_max"));
     if (const auto* st = ctx.earlier("fem_stca");
         st && st->computed && st->details.contains("alpha_m"))
@@ -465,8 +446,8 @@ compare::Method fem_isok_stage(const IsoKLevel& level)
       alphas.push_back(centre + level.spacing * (k - 0.5 * (level.n_areas - 1)));
     const double lo = s.alpha0 + 0.02, hi = 0.95;
     if (alphas.front() < lo || alphas.back() > hi)
-      return compare::MethodResult::not_computed("the iso-K areas (alpha " + num(alphas.front()) +
-                                                 " .. " + num(alphas.back()) +
+      return compare::MethodResult::not_computed("the iso-K areas (alpha " + format_g(alphas.front(), 4) +
+                                                 " .. " + format_g(alphas.back(), 4) +
                                                  ") leave the range alpha0 + 0.02 .. 0.95");
     std::ostringstream akey;
     akey.precision(17);
@@ -479,8 +460,8 @@ compare::Method fem_isok_stage(const IsoKLevel& level)
     compare::MethodResult r;
     r.cached = compute_or_cache_failure(
         dir, summary, fp.to_string() + "\n" + mp.to_string(),
-        "iso-K family of " + s.name + " at alpha " + num(alphas.front()) + " .. " +
-            num(alphas.back()) + " (" + std::to_string(alphas.size()) + " areas)",
+        "iso-K family of " + s.name + " at alpha " + format_g(alphas.front(), 4) + " .. " +
+            format_g(alphas.back(), 4) + " (" + std::to_string(alphas.size()) + " areas)",
         [&] { return compute_isok(s, fp, mp, alphas, dir); });
     const auto j     = read_summary(summary);
     r.compute_wall_s = j.value("wall_s", 0.0);
@@ -497,7 +478,7 @@ compare::Method fem_isok_stage(const IsoKLevel& level)
     add_flags(r, j, summary);
     r.details            = j;
     r.details["alpha_m"] = j.value("alpha_equivalent_m", 0.0);
-    artifact_if(r, "critical_front_csv", dir + "/critical_front.csv");
+    artifact_if(r, "critical_front_csv", dem_run::path(dir, dem_run::critical_front_csv));
     artifact_if(r, "front_K_csv", dir + "/front_K.csv");
     return r;
   };
@@ -515,7 +496,7 @@ compare::Method cohesive_stage(const CohesiveLevel& level)
   m.source = "ccnbd cohesive --target-pmax (bilinear law, P2, opening control, 1/8 model, mesh "
              "h_front 3 mm, h_global 10 mm, 3 layers; docs/cohesive.md Sect. 8): G_c whose P_max "
              "is the test's at the tensile strength sigma_t = " +
-             num(level.sigma_t_Pa / 1e6) + " MPa, " +
+             format_g(level.sigma_t_Pa / 1e6, 4) + " MPa, " +
              (level.sigma_t_assumed
                   ? "ASSUMED (no sourced sigma_t of Dazhou sandstone)"
                   : "the " + level.sigma_t_source) +
@@ -548,7 +529,7 @@ compare::Method cohesive_stage(const CohesiveLevel& level)
       cp.set("material.E", std::to_string(level.E), level.elastic_source);
     if (level.nu > 0)
       cp.set("material.nu", std::to_string(level.nu), level.elastic_source);
-    apply_sets(level.sets, cp, mp, "--cohesive-set");
+    apply_key_values(level.sets, cp, mp, "--cohesive-set");
     const std::string key =
         fnv1a(cp.to_string() + mp.to_string() + specimen_row(s) + version_string());
     const std::string     dir     = ctx.cache_dir + "/cohesive-" + s.name + "-" + key;
@@ -556,8 +537,8 @@ compare::Method cohesive_stage(const CohesiveLevel& level)
     compare::MethodResult r;
     r.cached = compute_or_cache_failure(
         dir, summary, cp.to_string() + "\n" + mp.to_string(),
-        "cohesive model of " + s.name + ": G_c for P_max " + num(s.Pmax) + " N at sigma_t " +
-            num(level.sigma_t_Pa / 1e6) + " MPa",
+        "cohesive model of " + s.name + ": G_c for P_max " + format_g(s.Pmax, 4) + " N at sigma_t " +
+            format_g(level.sigma_t_Pa / 1e6, 4) + " MPa",
         [&]
         {
           const auto     k     = fem::cohesive_kic(s, cp, mp, dir + "/mesh");
@@ -587,7 +568,7 @@ compare::Method cohesive_stage(const CohesiveLevel& level)
                               {"evaluations", k.evaluations},
                               {"flags", flags}};
           if (k.front_at_peak.xz.size() >= 2)
-            write_file_atomic(dir + "/critical_front.csv", fem::front_polyline_csv(k.front_at_peak));
+            write_file_atomic(dem_run::path(dir, dem_run::critical_front_csv), fem::front_polyline_csv(k.front_at_peak));
           return j;
         });
     const auto j     = read_summary(summary);
@@ -599,7 +580,7 @@ compare::Method cohesive_stage(const CohesiveLevel& level)
       r.details["sigma_t_from_dem"] = level.sigma_t_run;
     if (level.sigma_t_assumed)
       r.flag("assumed sigma_t",
-             summary + ": sigma_t = " + num(j.value("sigma_t_Pa", level.sigma_t_Pa) / 1e6) +
+             summary + ": sigma_t = " + format_g(j.value("sigma_t_Pa", level.sigma_t_Pa) / 1e6, 4) +
                  " MPa is an assumption (no sourced tensile strength); K_IC,CZM depends on it");
     if (j.value("status", "") != "computed")
     {
@@ -609,9 +590,9 @@ compare::Method cohesive_stage(const CohesiveLevel& level)
     r.computed = true;
     r.kic      = j.at("K_IC_Pa_sqrt_m").get<double>();
     add_flags(r, j, summary);
-    artifact_if(r, "critical_front_csv", dir + "/critical_front.csv");
+    artifact_if(r, "critical_front_csv", dem_run::path(dir, dem_run::critical_front_csv));
     return r;
   };
   return m;
 }
-} // namespace ccnbd::cli::report_stage
+} // namespace ccnbd::pipeline::report_stage

@@ -1,5 +1,6 @@
-// Stages of `ccnbd report` (docs/report.md) shared by cmd_report.cpp and cmd_report_stages.cpp:
-// cache keys, and the iso-K and cohesive stages with their report level.
+// Stages of `ccnbd report` (docs/report.md), shared by report.cpp, report_stages.cpp,
+// report_gmethod.cpp and report_jobs.cpp: cache keys, the method adapters of every stage with
+// their report level, the DEM material, and the --jobs workers.
 #pragma once
 
 #include "ccnbd/compare/report.hpp"
@@ -12,6 +13,7 @@
 #include <map>
 #include <optional>
 #include <cstdio>
+#include "ccnbd/core/format.hpp"
 #include "ccnbd/core/hash.hpp"
 
 #include <sstream>
@@ -19,7 +21,7 @@
 #include <utility>
 #include <vector>
 
-namespace ccnbd::cli::report_stage
+namespace ccnbd::pipeline::report_stage
 {
 using ccnbd::fnv1a; // core/hash.hpp
 
@@ -39,14 +41,6 @@ inline void add_artifacts(compare::MethodResult&                                
   for (const auto& [role, file] : roles)
     if (std::filesystem::exists(dir + "/" + file))
       r.artifacts[role] = dir + "/" + file;
-}
-
-inline std::string num(double v)
-{
-  std::ostringstream os;
-  os.precision(4);
-  os << v;
-  return os.str();
 }
 
 /// The report level of the iso-K stage: `n_areas` crack areas of straight fronts at alpha
@@ -130,4 +124,4 @@ BrazilianStrength dem_brazilian_strength(const std::string& scene_path,
 /// `--jobs`: runs this program's command line plus `--worker NAME` for every specimen, at most
 /// `jobs` processes at a time (cmd_report_jobs.cpp); returns the specimens whose worker failed.
 std::vector<std::string> run_report_workers(const std::vector<std::string>& specimens, int jobs);
-} // namespace ccnbd::cli::report_stage
+} // namespace ccnbd::pipeline::report_stage
