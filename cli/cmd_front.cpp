@@ -309,11 +309,8 @@ void run_front_isok(const FrontArgs& a, const std::string& dem_front, const std:
   st.name          = "STCA at alpha_m";
   crit.push_back(st);
   shapes.push_back({"STCA at alpha_m = " + format_fixed(a_m / g.R, 3), st.front});
-  std::size_t best = 0;
-  for (std::size_t k = 0; k < fam.members.size(); ++k)
-    if (fam.members[k].result.Y_energy < fam.members[best].result.Y_energy)
-      best = k;
-  auto iso = fam.members[best].result;
+  const std::size_t best = fam.lowest_member();
+  auto              iso  = fam.members[best].result;
   iso.name = "iso-K (smallest Y*)";
   crit.push_back(iso);
   shapes.push_back({"iso-K at alpha_eq = " + format_fixed(fam.members[best].alpha_equivalent, 3),

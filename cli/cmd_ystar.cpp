@@ -12,6 +12,7 @@
 #include "ccnbd/fem/elasticity.hpp"
 #include "ccnbd/fem/ystar.hpp"
 #include "ccnbd/meshes/ccnbd_mesh.hpp"
+#include "ccnbd/pipeline/ystar_study.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -157,67 +158,22 @@ void add_ystar(CLI::App& app, Common& common)
                       << format_fixed(r.wall_s, 1) << " s\n";
             continue;
           }
-          // mesh study: level k divides h_front and h_global by 1.3^k
-          const double hf0 = mp.real("mesh.h_front"), hg0 = mp.real("mesh.h_global");
-          std::vector<fem::YstarResult> runs;
-          for (int k = 0; k < opt->levels; ++k)
-          {
-            ParameterSet m = mp;
-            m.set("mesh.h_front", std::to_string(hf0 / std::pow(1.3, k)));
-            m.set("mesh.h_global", std::to_string(hg0 / std::pow(1.3, k)));
-            runs.push_back(fem::compute_ystar(
-                s, fp, m, (std::filesystem::path(work) / ("level" + std::to_string(k))).string()));
-          }
+          // mesh study (pipeline/ystar_study.hpp): level k divides h_front and h_global by 1.3^k
+          const auto study = pipeline::ystar_mesh_study(s, fp, mp, opt->levels, work);
           if (!root)
             continue;
-          const double       fine = runs.back().minima[0].ymin;
-          std::ostringstream csv;
-          csv << "level,h_front_m,h_global_m,max_dofs,wall_s,ymin_energy,error_vs_finest,ymin_mid,"
-                 "ymin_meanK,ymin_compliance\n";
-          nlohmann::json j;
-          int            pick = opt->levels - 1;
-          for (int k = 0; k < opt->levels; ++k)
-          {
-            const auto& r    = runs[k];
-            std::size_t dofs = 0;
-            for (const auto& p : r.curve)
-              dofs = std::max(dofs, p.n_dofs);
-            const double err = r.minima[0].ymin / fine - 1;
-            if (k < pick && std::abs(err) <= 0.005 && pick == opt->levels - 1)
-              pick = k;
-            csv << k << "," << hf0 / std::pow(1.3, k) << "," << hg0 / std::pow(1.3, k) << ","
-                << dofs << "," << r.wall_s << "," << r.minima[0].ymin << "," << err << ","
-                << r.minima[1].ymin << "," << r.minima[2].ymin << "," << r.minima[3].ymin << "\n";
-            j["levels"].push_back({{"level", k},
-                                   {"h_front_m", hf0 / std::pow(1.3, k)},
-                                   {"max_dofs", dofs},
-                                   {"wall_s", r.wall_s},
-                                   {"ymin_energy", r.minima[0].ymin},
-                                   {"error_vs_finest", err}});
-            std::cout << s.name << " level " << k << ": " << dofs << " DoFs, " << format_fixed(r.wall_s, 1)
-                      << " s, Y*_min = " << format_fixed(r.minima[0].ymin, 5) << " ("
-                      << format_fixed(100 * err, 3) << " % vs finest)\n";
-          }
-          j["cheapest_level_within_0.5_percent"] = pick;
-          write_file_atomic((std::filesystem::path(dir) / "convergence.csv").string(), csv.str());
-          svg::Plot   chart;
-          svg::Series err;
-          chart.title  = s.name + ": |error of Y*_min| against the finest level vs wall time";
-          chart.xlabel = "wall time of the sweep [s]";
-          chart.ylabel = "|Y*_min / Y*_min(finest) - 1| [%]";
-          err.label    = "energy-averaged Y*_min";
-          err.style    = svg::Series::Style::line_points;
-          for (int k = 0; k + 1 < opt->levels; ++k)
-          {
-            err.x.push_back(runs[k].wall_s);
-            err.y.push_back(100 * std::abs(runs[k].minima[0].ymin / fine - 1));
-          }
-          chart.series.push_back(err);
+          for (const auto& L : study.levels)
+            std::cout << s.name << " level " << L.level << ": " << L.max_dofs << " DoFs, "
+                      << format_fixed(L.wall_s, 1) << " s, Y*_min = "
+                      << format_fixed(L.ymin_energy, 5) << " ("
+                      << format_fixed(100 * L.error_vs_finest, 3) << " % vs finest)\n";
+          write_file_atomic((std::filesystem::path(dir) / "convergence.csv").string(), study.csv());
           write_file_atomic((std::filesystem::path(dir) / "convergence.svg").string(),
-                            svg::to_svg(chart));
-          write_json_summary(
-              (std::filesystem::path(dir) / "convergence.json").string(), j, common.command_line);
-          write_outputs(runs.back(), dir, common.command_line);
+                            study.svg(s.name));
+          write_json_summary((std::filesystem::path(dir) / "convergence.json").string(),
+                             study.json(),
+                             common.command_line);
+          write_outputs(study.runs.back(), dir, common.command_line);
         }
       });
 }

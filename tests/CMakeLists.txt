@@ -12,3 +12,12 @@ foreach(part core meshes dem fem compare pipeline)
 endforeach()
 
 add_subdirectory(cli)
+
+# Issue 30: the include graph between the folders stays acyclic and layered, and nothing outside
+# cli/ includes from cli/ (scripts/check-layers.py; its self-test plants a cycle).
+if(CCNBD_PYTHON3)
+  add_test(NAME layers.include_graph
+           COMMAND ${CCNBD_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-layers.py ${PROJECT_SOURCE_DIR})
+  add_test(NAME layers.include_graph_self_test
+           COMMAND ${CCNBD_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-layers.py --self-test)
+endif()

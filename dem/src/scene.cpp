@@ -411,35 +411,57 @@ Scene read_scene(const std::string& path)
   return s;
 }
 
-Specimen3D build_specimen(const Scene& scene, int threads)
+namespace
+{
+// The scene's packing keys (docs/dem-model.md Sect. 3): sizes and density from the material,
+// the band of fine particles about the crack plane, the relaxation.
+PackingOptions packing_options(const Scene& scene, int threads)
 {
   const ParameterSet& p = scene.params;
   const Material&     m = scene.material;
-  Specimen3D          out;
-  const Shape         shape = scene.shape == SceneShape::ucs ? Shape{Shape::Axis::x, scene.R, scene.L}
-                                                   : Shape{Shape::Axis::z, scene.R, scene.B};
   PackingOptions      po;
-  po.radius_min     = m.radius_min;
-  po.radius_max     = m.radius_max;
-  po.density        = m.density;
-  po.solid_fraction = p.real("packing.solid_fraction");
-  po.tolerance      = p.real("packing.tolerance");
-  po.max_iterations = p.integer("packing.max_iterations");
-  po.seed           = static_cast<std::uint64_t>(p.integer("scene.seed"));
-  po.threads        = threads;
-  po.band_half_width   = p.real("packing.band_half_width");
-  po.coarse_radius_min = p.real("packing.coarse_radius_min");
-  po.coarse_radius_max = p.real("packing.coarse_radius_max");
+  po.radius_min            = m.radius_min;
+  po.radius_max            = m.radius_max;
+  po.density               = m.density;
+  po.solid_fraction        = p.real("packing.solid_fraction");
+  po.tolerance             = p.real("packing.tolerance");
+  po.max_iterations        = p.integer("packing.max_iterations");
+  po.seed                  = static_cast<std::uint64_t>(p.integer("scene.seed"));
+  po.threads               = threads;
+  po.band_half_width       = p.real("packing.band_half_width");
+  po.coarse_radius_min     = p.real("packing.coarse_radius_min");
+  po.coarse_radius_max     = p.real("packing.coarse_radius_max");
   po.transition_half_width = p.real("packing.transition_half_width");
   po.transition_radius_min = p.real("packing.transition_radius_min");
   po.transition_radius_max = p.real("packing.transition_radius_max");
   po.band_from_uniform     = p.text("packing.band_source") == "uniform";
-  ParticleStore all = pack(shape, po, &out.packing);
-  if (out.packing.max_overlap > 10 * po.tolerance)
-    log::warning("dem packing: relaxation left overlaps up to " + format_g(out.packing.max_overlap, 6) +
-                 " r_min (tolerance " + format_g(po.tolerance, 6) +
-                 "); lower packing.solid_fraction or raise packing.max_iterations");
-  // Kerf and flats.
+  return po;
+}
+
+// The parallel bonds' keys (Sect. 4, Eqs. 11-17): the material's micro-parameters (Table 2),
+// the bonding gap, the notch that no bond crosses.
+BondOptions bond_options(const Scene& scene, std::uint64_t seed, int threads)
+{
+  const Material& m = scene.material;
+  BondOptions     bo;
+  bo.gap               = scene.params.real("packing.bond_gap");
+  bo.modulus           = m.bond_modulus;
+  bo.kn_over_ks        = m.bond_kn_ks;
+  bo.radius_multiplier = m.bond_radius_multiplier;
+  bo.sigma_c           = m.bond_tensile_strength;
+  bo.sigma_sd          = m.bond_tensile_strength_sd;
+  bo.tau_c             = m.bond_shear_strength;
+  bo.tau_sd            = m.bond_shear_strength_sd;
+  bo.seed              = seed;
+  bo.threads           = threads;
+  bo.notch             = scene.chevron ? &*scene.chevron : nullptr;
+  return bo;
+}
+
+// The kerf of the notch and the loading flats cut from the packing.
+ParticleStore cut_kerf_and_flats(const Scene& scene, const ParticleStore& all, Specimen3D& out)
+{
+  const ParameterSet&       p = scene.params;
   std::vector<std::uint8_t> keep(all.size(), 1);
   const double              kerf = p.real("scene.kerf_width");
   const double              flat = p.real("platen.flat_width");
@@ -457,19 +479,92 @@ Specimen3D build_specimen(const Scene& scene, int threads)
       ++out.removed_flats;
     }
   }
-  ParticleStore cut = select(all, keep);
-  BondOptions   bo;
-  bo.gap               = p.real("packing.bond_gap");
-  bo.modulus           = m.bond_modulus;
-  bo.kn_over_ks        = m.bond_kn_ks;
-  bo.radius_multiplier = m.bond_radius_multiplier;
-  bo.sigma_c           = m.bond_tensile_strength;
-  bo.sigma_sd          = m.bond_tensile_strength_sd;
-  bo.tau_c             = m.bond_shear_strength;
-  bo.tau_sd            = m.bond_shear_strength_sd;
-  bo.seed              = po.seed;
-  bo.threads           = threads;
-  bo.notch             = scene.chevron ? &*scene.chevron : nullptr;
+  return select(all, keep);
+}
+
+// Confined contact zones: bonds near the platens' starting planes keep their strength
+// infinite (docs/dem-model.md Sect. 6).
+void confine_platen_zones(Specimen3D& out, double depth)
+{
+  if (!(depth > 0))
+    return;
+  double xl = 1e300, xr = -1e300;
+  for (std::size_t i = 0; i < out.particles.size(); ++i)
+  {
+    xl = std::min(xl, out.particles.pos[i].x - out.particles.radius[i]);
+    xr = std::max(xr, out.particles.pos[i].x + out.particles.radius[i]);
+  }
+  for (std::size_t k = 0; k < out.bonds.size(); ++k)
+  {
+    const double xm =
+        0.5 * (out.particles.pos[out.bonds.i[k]].x + out.particles.pos[out.bonds.j[k]].x);
+    if (xm - xl < depth || xr - xm < depth)
+    {
+      out.bonds.sigma_c[k] = out.bonds.tau_c[k] = std::numeric_limits<double>::infinity();
+      ++out.unbreakable_bonds;
+    }
+  }
+}
+
+// The platens' keys (Sect. 6, Eq. 18): they start touching the outermost particle at
+// `x_left`, `x_right`; jaws of radius Rj; speed, ramp and servo.
+void set_platens(Specimen3D& out, const Scene& scene, double Rj, double xl, double xr)
+{
+  const ParameterSet& p            = scene.params;
+  const Material&     m            = scene.material;
+  out.platens.enabled              = true;
+  out.platens.x_left               = xl;
+  out.platens.x_right              = xr;
+  out.platens.jaw_radius           = Rj;
+  out.platens.step_displacement    = p.real("platen.step_displacement");
+  out.platens.ramp_steps           = p.integer("platen.ramp_steps");
+  out.platens.servo                = p.text("platen.servo") == "energy_ratio";
+  out.platens.servo_ratio          = p.real("platen.servo_ratio");
+  out.platens.servo_min_factor     = p.real("platen.servo_min_factor");
+  out.platens.law                  = PlatenContactLaw(m.contact_modulus,
+                                     m.contact_kn_ks,
+                                     p.real("platen.friction"),
+                                     p.real("platen.stiffness_factor"));
+  out.platens.elastic_speed_factor = p.real("platen.elastic_speed_factor");
+}
+
+// The time step (Eq. 21a, then Eq. 21 on the scaled inertia) and the loop's keys.
+void set_time_step(Specimen3D& out, const ParameterSet& p, double rmin, int threads)
+{
+  out.density_scaling = scale_density(
+      out.particles,
+      Simulation::particle_time_steps(out.particles, out.bonds, out.contact, &out.platens.law),
+      p.real("time.density_scaling_quantile"));
+  out.dt_critical =
+      Simulation::critical_time_step(out.particles, out.bonds, out.contact, &out.platens.law);
+  out.options.safety_factor = p.real("time.safety_factor");
+  out.options.dt            = out.options.safety_factor * out.dt_critical;
+  if (p.real("platen.set_speed") > 0)
+    out.platens.step_displacement = p.real("platen.set_speed") * out.options.dt;
+  out.options.damping = p.real("time.damping");
+  out.options.skin    = p.real("time.skin") * rmin;
+  out.options.threads = threads;
+}
+} // namespace
+
+// The specimen of a scene, in the order it is made (docs/dem-model.md Sects. 3-6): pack, cut
+// the kerf and flats, bond, remove loose particles and bond again, confine the platen zones,
+// place the platens, choose the time step.
+Specimen3D build_specimen(const Scene& scene, int threads)
+{
+  const ParameterSet&  p = scene.params;
+  const Material&      m = scene.material;
+  Specimen3D           out;
+  const Shape          shape = scene.shape == SceneShape::ucs ? Shape{Shape::Axis::x, scene.R, scene.L}
+                                                             : Shape{Shape::Axis::z, scene.R, scene.B};
+  const PackingOptions po  = packing_options(scene, threads);
+  ParticleStore        all = pack(shape, po, &out.packing);
+  if (out.packing.max_overlap > 10 * po.tolerance)
+    log::warning("dem packing: relaxation left overlaps up to " + format_g(out.packing.max_overlap, 6) +
+                 " r_min (tolerance " + format_g(po.tolerance, 6) +
+                 "); lower packing.solid_fraction or raise packing.max_iterations");
+  ParticleStore     cut = cut_kerf_and_flats(scene, all, out);
+  const BondOptions bo  = bond_options(scene, po.seed, threads);
   // Loose particles (no bond) are removed; then the bonds are made again on the final set.
   BondStore                 b0 = make_bonds(cut, bo);
   std::vector<std::uint8_t> bonded(cut.size(), 0);
@@ -481,28 +576,7 @@ Specimen3D build_specimen(const Scene& scene, int threads)
   out.bonds     = make_bonds(out.particles, bo);
   // Bond friction angle (Eq. 16a), the same for every bond.
   out.bonds.tan_phi.assign(out.bonds.size(), std::tan(m.bond_friction_angle * M_PI / 180.0));
-  // Confined contact zones: bonds near the platens' starting planes keep their strength
-  // infinite (docs/dem-model.md Sect. 6).
-  const double depth = p.real("platen.unbreakable_depth");
-  if (depth > 0)
-  {
-    double xl = 1e300, xr = -1e300;
-    for (std::size_t i = 0; i < out.particles.size(); ++i)
-    {
-      xl = std::min(xl, out.particles.pos[i].x - out.particles.radius[i]);
-      xr = std::max(xr, out.particles.pos[i].x + out.particles.radius[i]);
-    }
-    for (std::size_t k = 0; k < out.bonds.size(); ++k)
-    {
-      const double xm =
-          0.5 * (out.particles.pos[out.bonds.i[k]].x + out.particles.pos[out.bonds.j[k]].x);
-      if (xm - xl < depth || xr - xm < depth)
-      {
-        out.bonds.sigma_c[k] = out.bonds.tau_c[k] = std::numeric_limits<double>::infinity();
-        ++out.unbreakable_bonds;
-      }
-    }
-  }
+  confine_platen_zones(out, p.real("platen.unbreakable_depth"));
   // The platens start touching the outermost particle: a plane at its extent, or a jaw of radius
   // R_j whose centre lies at (x_left + R_j, 0) with |x_i - c| + r_i = R_j for that particle.
   const double Rj  = jaw_radius(p, scene);
@@ -517,38 +591,12 @@ Specimen3D build_specimen(const Scene& scene, int threads)
     xr                 = std::max(xr, x.x + reach);
     rmin               = std::min(rmin, r);
   }
-  out.solid_fraction            = vol / shape.volume();
-  out.porosity                  = 1 - out.solid_fraction;
-  out.coordination              = 2.0 * out.bonds.size() / out.particles.size();
-  out.contact                   = LinearContactLaw(m.contact_modulus, m.contact_kn_ks, m.friction);
-  out.platens.enabled           = true;
-  out.platens.x_left            = xl;
-  out.platens.x_right           = xr;
-  out.platens.jaw_radius        = Rj;
-  out.platens.step_displacement = p.real("platen.step_displacement");
-  out.platens.ramp_steps        = p.integer("platen.ramp_steps");
-  out.platens.servo             = p.text("platen.servo") == "energy_ratio";
-  out.platens.servo_ratio       = p.real("platen.servo_ratio");
-  out.platens.servo_min_factor  = p.real("platen.servo_min_factor");
-  out.platens.law               = PlatenContactLaw(m.contact_modulus,
-                                     m.contact_kn_ks,
-                                     p.real("platen.friction"),
-                                     p.real("platen.stiffness_factor"));
-  out.platens.elastic_speed_factor = p.real("platen.elastic_speed_factor");
-  // Eq. 21a, then Eq. 21 on the scaled inertia.
-  out.density_scaling = scale_density(
-      out.particles,
-      Simulation::particle_time_steps(out.particles, out.bonds, out.contact, &out.platens.law),
-      p.real("time.density_scaling_quantile"));
-  out.dt_critical =
-      Simulation::critical_time_step(out.particles, out.bonds, out.contact, &out.platens.law);
-  out.options.safety_factor = p.real("time.safety_factor");
-  out.options.dt            = out.options.safety_factor * out.dt_critical;
-  if (p.real("platen.set_speed") > 0)
-    out.platens.step_displacement = p.real("platen.set_speed") * out.options.dt;
-  out.options.damping       = p.real("time.damping");
-  out.options.skin          = p.real("time.skin") * rmin;
-  out.options.threads       = threads;
+  out.solid_fraction = vol / shape.volume();
+  out.porosity       = 1 - out.solid_fraction;
+  out.coordination   = 2.0 * out.bonds.size() / out.particles.size();
+  out.contact        = LinearContactLaw(m.contact_modulus, m.contact_kn_ks, m.friction);
+  set_platens(out, scene, Rj, xl, xr);
+  set_time_step(out, p, rmin, threads);
   return out;
 }
 } // namespace ccnbd::dem

@@ -61,11 +61,7 @@ nlohmann::json compute_isok(const Specimen&            s,
   const auto fam   = fem::compute_isok_family(setup, fem::isok_options(fp), alphas, false);
   if (fam.members.empty())
     throw std::runtime_error("the iso-K family has no member");
-  std::size_t best = 0;
-  for (std::size_t k = 0; k < fam.members.size(); ++k)
-    if (fam.members[k].result.Y_energy < fam.members[best].result.Y_energy)
-      best = k;
-  const auto& b = fam.members[best];
+  const auto& b = fam.members[fam.lowest_member()];
   // Y*_min,iso: the fitted minimum over alpha_eq where it lies inside the sampled areas, else
   // the smallest sampled Y* (flagged).
   const bool     fitted = fam.iso_min.interior && fam.iso_min.ymin > 0;

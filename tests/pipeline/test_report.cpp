@@ -1,15 +1,19 @@
 // The report's pieces that moved from cli/ into pipeline/ (issue 30), tested without spawning the
 // executable: the given runs (--dem-run / --fem-run) and their errors, the STCA result of a
 // `ccnbd ystar` folder (Eq. 1, the flags near alpha_m), the shared key=value overrides and the
-// specimen lookup with its one error message.
+// specimen lookup with its one error message, and the Y* mesh study.
 #include "ccnbd/compare/kic.hpp"
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/params.hpp"
 #include "ccnbd/core/specimen.hpp"
+#include "ccnbd/fem/ystar.hpp"
 #include "ccnbd/pipeline/report.hpp"
+#include "ccnbd/pipeline/ystar_study.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
@@ -120,4 +124,27 @@ TEST(SpecimenLookup, AnUnknownNameListsTheValidOnes)
   EXPECT_EQ(set.find("C-12", "--specimen").name, "C-12");
   EXPECT_EQ(error_of([&] { set.find("C-99", "--specimen"); }),
             "--specimen: value 'C-99' is not in " + set.path + " (valid: C-1, C-8, C-12, C-35)");
+}
+
+TEST(YstarMeshStudy, LevelsRefineByOnePointThreeAndTheFinestIsTheReference)
+{
+  auto fp = fem::ystar_parameters();
+  fp.set("ystar.n_alpha", "1");
+  fp.set("ystar.alpha_min", "0.55");
+  auto mp = fem::ystar_mesh_parameters();
+  mp.set("mesh.h_front", "1.5e-3");
+  mp.set("mesh.h_global", "9e-3");
+  const auto st = pipeline::ystar_mesh_study(
+      dazhou().find("C-8", "test"), fp, mp, 2, scratch("study").string());
+  ASSERT_EQ(st.levels.size(), 2u);
+  EXPECT_DOUBLE_EQ(st.levels[1].h_front, 1.5e-3 / 1.3);
+  EXPECT_DOUBLE_EQ(st.levels[1].error_vs_finest, 0.0);
+  EXPECT_GT(st.levels[1].max_dofs, st.levels[0].max_dofs);
+  EXPECT_DOUBLE_EQ(st.levels[0].ymin_energy, st.runs[0].minima[0].ymin);
+  const int expect = std::abs(st.levels[0].error_vs_finest) <= 0.005 ? 0 : 1;
+  EXPECT_EQ(st.cheapest_within_half_percent, expect);
+  const auto csv = st.csv();
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+  EXPECT_EQ(st.json()["levels"].size(), 2u);
+  EXPECT_NE(st.svg("C-8").find("<svg"), std::string::npos);
 }

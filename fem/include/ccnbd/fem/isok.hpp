@@ -118,6 +118,17 @@ struct IsoKFamily
   /// the family fails only when skipped areas leave fewer than min(3, requested) (short chevron
   /// ligaments, issue 27)
   std::vector<std::pair<double, std::string>> skipped;
+
+  /// The member of the smallest Y*_energy, the family's critical front (the first on a tie);
+  /// the family must have a member.
+  std::size_t lowest_member() const
+  {
+    std::size_t best = 0;
+    for (std::size_t k = 0; k < members.size(); ++k)
+      if (members[k].result.Y_energy < members[best].result.Y_energy)
+        best = k;
+    return best;
+  }
 };
 
 /// The K-problem of the CCNBD 1/8 model (nodes from z = 0 to the upper saw-cut edge);
