@@ -23,10 +23,7 @@ meshes::ChevronGeometry geometry_of_run(const std::string& dir,
 {
   if (!specimens.empty())
   {
-    for (const auto& s : read_specimens(specimens).specimens)
-      if (s.name == name)
-        return meshes::ChevronGeometry::of(s);
-    throw InputError(specimens + ": no specimen named '" + name + "' (option --specimen)");
+    return meshes::ChevronGeometry::of(read_specimens(specimens).find(name, "--specimen"));
   }
   const std::string path = dem_run::path(dir, dem_run::summary_json);
   std::ifstream     in(path);

@@ -122,6 +122,8 @@ struct Sweep
   std::string              compliance;
 
   AlphaPoint solve_at(double alpha, const std::string& name, bool write_vtu, bool local) const;
+  /// Y* of an energy release rate G (Eq. 1 with K = sqrt(E' G)): B sqrt(D) sqrt(E' G) / P.
+  double ystar_of(double G) const { return scale * std::sqrt(E_prime * std::max(G, 0.0)); }
 
 private:
   meshes::MeshInfo mesh_at(AlphaPoint& pt, const std::string& name, bool local) const;
@@ -187,7 +189,7 @@ void Sweep::compliance_by_morph(AlphaPoint& pt, ElasticModel& model, const Load&
   spec.central     = fp.text("ystar.compliance_difference") == "central";
   const auto mr    = morph_energy_release(model, mat, load, so, spec);
   pt.G_compliance  = mr.G;
-  pt.Y_compliance  = scale * std::sqrt(E_prime * std::max(mr.G, 0.0));
+  pt.Y_compliance  = ystar_of(mr.G);
   pt.t_morph += mr.t_total;
   if (!mr.converged)
     pt.flags.push_back("solver_not_converged: a compliance morph solve");
@@ -216,7 +218,7 @@ void Sweep::morph_check(AlphaPoint& pt, ElasticModel& model, const Load& load,
   pt.G_morph_ref = cJw / cw;
   const auto mr  = morph_energy_release(model, mat, load, so, ms);
   pt.G_morph     = mr.G;
-  pt.Y_morph     = scale * std::sqrt(E_prime * std::max(mr.G, 0.0));
+  pt.Y_morph     = ystar_of(mr.G);
   pt.t_morph += mr.t_total;
   if (!mr.converged)
     pt.flags.push_back("solver_not_converged: a morphed solve");
@@ -258,7 +260,7 @@ AlphaPoint Sweep::solve_at(double alpha, const std::string& name, bool write_vtu
   for (std::size_t k = k0; k < rings.size(); ++k)
     pt.int_J += res.integrated_J[k] / double(rings.size() - k0);
   pt.G_avg    = pt.int_J / res.length;
-  pt.Y_energy = scale * std::sqrt(E_prime * std::max(pt.G_avg, 0.0));
+  pt.Y_energy = ystar_of(pt.G_avg);
   // mid-thickness: the front point nearest z = 0
   std::size_t imid = 0;
   double      wsum = 0, ksum = 0;
@@ -318,7 +320,7 @@ void compliance_by_polyfit(YstarResult& out, const Sweep& sw, meshes::Model mode
     double       dU = 0;
     for (int r = 1; r <= deg; ++r)
       dU += r * c[r] * std::pow(t, r - 1) / as;
-    out.curve[i].Y_compliance = sw.scale * std::sqrt(out.E_prime * std::max(2 * dU, 0.0));
+    out.curve[i].Y_compliance = sw.ystar_of(2 * dU);
   }
 }
 

@@ -12,6 +12,7 @@
 #include "ccnbd/compare/figures.hpp"
 #include "ccnbd/compare/kic.hpp"
 #include "ccnbd/compare/ystar_table.hpp"
+#include "ccnbd/core/dem_run_contract.hpp"
 #include "ccnbd/core/error.hpp"
 #include "ccnbd/core/log.hpp"
 #include "ccnbd/core/output.hpp"
@@ -480,7 +481,7 @@ void run_report(ReportOptions opt, const std::string& command_line)
   // Everything that can be wrong with the input is checked before anything is written.
   ReportInputs in = read_inputs(opt);
   choose_methods(opt, in);
-  in.dem_runs = runs_by_specimen(opt.dem_runs, in.set, "--dem-run", "summary.json");
+  in.dem_runs = runs_by_specimen(opt.dem_runs, in.set, "--dem-run", dem_run::summary_json);
   in.fem_runs = runs_by_specimen(opt.fem_runs, in.set, "--fem-run", "ystar.json");
   check_studies(opt, in);
   ReportMethods rm = build_methods(opt, in);
