@@ -35,13 +35,18 @@ void write_checkpoint(const std::string&         path,
                       const Simulation&          sim,
                       const std::vector<Sample>& samples)
 {
+  // Version 3: the FNV-1a 64 checksum of every byte before it closes the file.
   write_file_atomic(path,
                     [&](std::ostream& os)
                     {
-                      io::put_header(os, "ccnbd-dem-run", 2);
-                      io::put_pod(os, hash);
-                      sim.save(os);
-                      io::put_vec(os, samples);
+                      io::HashingWriter hw(os.rdbuf());
+                      std::ostream      hs(&hw);
+                      io::put_header(hs, "ccnbd-dem-run", 3);
+                      io::put_pod(hs, hash);
+                      sim.save(hs);
+                      io::put_vec(hs, samples);
+                      hs.flush();
+                      io::put_pod(os, hw.digest());
                     });
 }
 
@@ -57,14 +62,24 @@ void read_checkpoint(const std::string&   path,
     throw InputError(option + ": cannot open checkpoint '" + path + "'");
   try
   {
-    io::get_header(is, "ccnbd-dem-run", 2);
+    io::HashingReader hr(is.rdbuf());
+    std::istream      hs(&hr);
+    io::get_header(hs, "ccnbd-dem-run", 3);
     std::uint64_t h = 0;
-    io::get_pod(is, h);
+    io::get_pod(hs, h);
     if (h != hash)
       throw InputError(option + ": checkpoint '" + path +
                        "' was written for a different scene (parameters differ)");
-    sim.load(is);
-    io::get_vec(is, samples);
+    sim.load(hs);
+    io::get_vec(hs, samples);
+    // A flipped byte can still parse (a position, a force): the checksum refuses it before the
+    // run would blow up with NaNs and a misleading diagnosis (the caller stops on the error).
+    const std::uint64_t computed = hr.digest();
+    std::uint64_t       stored   = 0;
+    io::get_pod(hs, stored);
+    if (stored != computed)
+      throw InputError(option + ": checkpoint '" + path +
+                       "' is corrupted (its checksum does not match its contents)");
   }
   catch (const InputError&)
   {

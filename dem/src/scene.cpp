@@ -304,6 +304,19 @@ Scene read_scene(const std::string& path)
   s.params = scene_parameters();
   s.params.parse_file(path);
   const ParameterSet& p = s.params;
+  // A file that names neither a shape nor a specimen (comments only, or a typo'd section) would
+  // run the default scene, C-8 at the paper's resolution, for over an hour (issue 31).
+  const auto set_by_file = [&p](const std::string& key)
+  {
+    for (const auto& e : p.entries())
+      if (e.name == key)
+        return e.set_by_file;
+    return false;
+  };
+  if (!set_by_file("scene.shape") && !set_by_file("scene.specimen"))
+    throw InputError(path + ": the scene names no specimen: set scene.shape (ccnbd, brazilian, "
+                            "ucs) or scene.specimen; a scene left at the defaults would run C-8 "
+                            "at the paper's resolution (over an hour)");
   s.material            = material_from(p);
   if (s.material.radius_min > s.material.radius_max)
     throw InputError(path + ": key 'particle.radius_min': value " + format_g(s.material.radius_min, 6) +
@@ -335,6 +348,13 @@ Scene read_scene(const std::string& path)
     throw InputError(path + ": keys 'scene.radius'/'scene.thickness' must be 0 for shape ccnbd "
                             "(the notch is given by the specimen file)");
   s.L = s.B;
+  // The saw slot must stay thin against the disc (ISRM: about 1.5 mm for D = 75 mm); a slot of
+  // D/10 or more is no chevron notch the STCA describes (issue 31).
+  if (s.shape == SceneShape::ccnbd && !(p.real("scene.kerf_width") < 0.1 * 2 * s.R))
+    throw InputError(path + ": key 'scene.kerf_width': value " +
+                     format_g(p.real("scene.kerf_width"), 6) + " m (valid range [0, " +
+                     format_g(0.1 * 2 * s.R, 6) + ") m: below a tenth of the disc diameter " +
+                     format_g(2 * s.R, 6) + " m)");
   if (p.real("packing.band_half_width") > 0)
   {
     const double cmin = p.real("packing.coarse_radius_min"), cmax = p.real("packing.coarse_radius_max");
@@ -388,13 +408,7 @@ Scene read_scene(const std::string& path)
   if (s.shape == SceneShape::ccnbd && p.real("scene.kerf_width") < 2 * s.material.radius_max)
     log::warning(path + ": scene.kerf_width = " + format_g(p.real("scene.kerf_width"), 6) +
                  " m is below 2 radius_max: particles on both faces of the notch can touch");
-  const auto given = [&p](const std::string& key)
-  {
-    for (const auto& e : p.entries())
-      if (e.name == key)
-        return e.set_by_file;
-    return false;
-  };
+  const auto& given = set_by_file;
   if (p.real("platen.set_speed") > 0 && given("platen.step_displacement"))
     throw InputError(path + ": key 'platen.set_speed': value " + format_g(p.real("platen.set_speed"), 6) +
                      " m/s and platen.step_displacement = " +

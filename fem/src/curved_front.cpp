@@ -318,7 +318,8 @@ CurvedFrontSetup curved_front_setup(const Specimen&     s,
     c.P, s.R, s.B, c.mat.E, c.mat.nu, fp.real("platen.E"), fp.real("platen.nu"));
   c.b_load = hc.half_width * fp.real("load.patch_scale");
   c.scale  = s.B * std::sqrt(s.D()) / c.P;
-  std::filesystem::create_directories(workdir);
+  // workdir is made by the first mesh written into it (generate_ccnbd_mesh), so that a front
+  // refused before any mesh leaves nothing behind (issue 31)
   return c;
 }
 

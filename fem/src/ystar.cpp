@@ -121,6 +121,13 @@ struct Sweep
   bool                     morph = false;
   std::string              compliance;
 
+  Sweep(const Specimen& sp, const ParameterSet& params, std::string work, std::string vtu)
+      : s(sp), fp(params), workdir(std::move(work)), vtu_path(std::move(vtu)),
+        g(meshes::ChevronGeometry::of(sp)),
+        mat{params.real("material.E"), params.real("material.nu")}
+  {
+  }
+
   AlphaPoint solve_at(double alpha, const std::string& name, bool write_vtu, bool local) const;
   /// Y* of an energy release rate G (Eq. 1 with K = sqrt(E' G)): B sqrt(D) sqrt(E' G) / P.
   double ystar_of(double G) const { return scale * std::sqrt(E_prime * std::max(G, 0.0)); }
@@ -363,8 +370,7 @@ YstarResult compute_ystar(const Specimen&     s,
   const auto  t_all = std::chrono::steady_clock::now();
   YstarResult out;
   out.specimen = s;
-  Sweep sw{s, fp, workdir, vtu_path, meshes::ChevronGeometry::of(s),
-           Material{fp.real("material.E"), fp.real("material.nu")}};
+  Sweep sw(s, fp, workdir, vtu_path);
   out.P = fp.real("load.P") > 0 ? fp.real("load.P") : s.Pmax;
   if (!(out.P > 0))
     throw InputError("ystar: load.P = 0 and specimen " + s.name + " has no P_max");

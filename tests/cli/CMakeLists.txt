@@ -82,6 +82,9 @@ ccnbd_cli_test(report_bad_row RC 2 OUT "bad_radius.csv:3: field 'R_mm'"
                    --reference ${data}/reference-kic.csv --out ${work}/report_bad_row/out)
 ccnbd_cli_test(dem_run_help RC 0 OUT "force_displacement.csv.*--out.*--threads.*--resume"
                CMD dem run --help)
+ccnbd_cli_test(dem_run_empty_scene RC 2 OUT "empty-scene.toml: the scene names no specimen"
+               NOFILE ${work}/dem_run_empty_scene/out
+               CMD dem run ${CMAKE_CURRENT_SOURCE_DIR}/data/empty-scene.toml --out ${work}/dem_run_empty_scene/out)
 ccnbd_cli_test(dem_run_missing_scene RC nonzero OUT "does not exist"
                CMD dem run ${work}/none.toml --out ${work}/dem_run_missing_scene)
 ccnbd_cli_test(ystar_help RC 0 OUT "Y\\*\\(alpha\\).*--specimens.*--convergence" CMD ystar --help)

@@ -11,7 +11,7 @@ ccnbd_cli_test(front_ystar_straight RC 0
                    --set mesh.h_front=1.2e-3 --set mesh.h_global=8e-3)
 ccnbd_cli_test(front_outside_ligament RC 2
                OUT "front-leaves-ligament.csv: front point 1 .* leaves the ligament"
-               NOFILE ${work}/front_outside_ligament/out/front_ystar
+               NOFILE ${work}/front_outside_ligament/out/meshes
                CMD front ystar --specimens ${data}/dazhou-ccnbd.csv --specimen C-8
                    --front ${front_data}/front-leaves-ligament.csv --out ${work}/front_outside_ligament/out)
 ccnbd_cli_test(front_isok_bad_alpha RC 2 OUT "iso-K: alpha = 0\\.1 must lie in \\(alpha0, alpha1\\)"
@@ -24,7 +24,7 @@ ccnbd_cli_test(front_unknown_specimen RC 2 OUT "--specimen: value 'C-99' is not 
 # `ccnbd ystar --front FILE` is the same command as `ccnbd front ystar`.
 ccnbd_cli_test(ystar_front_alias_outside_ligament RC 2
                OUT "front-leaves-ligament.csv: front point 1 .* leaves the ligament"
-               NOFILE ${work}/ystar_front_alias_outside_ligament/out/front_ystar.json
+               NOFILE ${work}/ystar_front_alias_outside_ligament/out/meshes
                CMD ystar --specimens ${data}/dazhou-ccnbd.csv --specimen C-8
                    --front ${front_data}/front-leaves-ligament.csv --out ${work}/ystar_front_alias_outside_ligament/out)
 ccnbd_cli_test(ystar_front_needs_specimen RC 2 OUT "--front: needs --specimen"

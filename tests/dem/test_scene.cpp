@@ -376,3 +376,97 @@ TEST(DemScene, EveryDataFileReadsTheSameAsTomlAsTheFlatSubsetAndWithBareWords)
     }
   EXPECT_GT(count, 20);
 }
+
+// Issue 31: a scene that names no specimen (comments only) is refused before anything runs, and
+// the kerf is checked against the disc, both messages naming the file, the key and the range.
+TEST(DemScene, AnEmptySceneAndAKerfWiderThanTheDiscAreRefused)
+{
+  const fs::path d = fresh_dir("refusals");
+  fs::create_directories(d);
+  std::ofstream(d / "empty.toml") << "# only a comment\n\n# and another\n";
+  try
+  {
+    read_scene((d / "empty.toml").string());
+    FAIL() << "a comments-only scene was accepted";
+  }
+  catch (const InputError& e)
+  {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("empty.toml: the scene names no specimen"), std::string::npos) << what;
+    EXPECT_NE(what.find("scene.shape"), std::string::npos) << what;
+  }
+  // the level-1 C-8 scene (R = 36.9 mm) with an 80 mm kerf
+  std::ifstream in(CCNBD_SOURCE_DIR "/data/scenes/ccnbd-c8-level1.toml");
+  std::string   text, line;
+  while (std::getline(in, line))
+    text += (line.rfind("kerf_width", 0) == 0 ? std::string("kerf_width = 80e-3") : line) + "\n";
+  // the specimen file, relative to the data/scenes folder in the original
+  const std::string from = "specimens = \"../dazhou-ccnbd.csv\"";
+  text.replace(text.find(from), from.size(),
+               "specimens = \"" CCNBD_SOURCE_DIR "/data/dazhou-ccnbd.csv\"");
+  std::ofstream(d / "kerf.toml") << text;
+  try
+  {
+    read_scene((d / "kerf.toml").string());
+    FAIL() << "an 80 mm kerf was accepted";
+  }
+  catch (const InputError& e)
+  {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("kerf.toml: key 'scene.kerf_width': value 0.08 m (valid range [0, "
+                        "0.0073"),
+              std::string::npos)
+        << what;
+  }
+  EXPECT_NO_THROW(read_scene(CCNBD_SOURCE_DIR "/data/scenes/ccnbd-c8-level1.toml"));
+}
+
+// Issue 31: a run checkpoint ends with the checksum of its contents. A checkpoint with 4 bytes
+// flipped, a truncated one and a foreign file are each refused on load with a message naming the
+// file and what is wrong; the intact one resumes.
+TEST(DemScene, CorruptedTruncatedAndForeignCheckpointsAreRefusedOnLoad)
+{
+  RunOptions o;
+  o.out_dir   = fresh_dir("ck-corrupt").string();
+  o.max_steps = 300;
+  run_scene(tiny, o);
+  const fs::path ck = fs::path(o.out_dir) / "checkpoints" / "step_0000000300.bin";
+  ASSERT_TRUE(fs::exists(ck));
+  std::string bytes;
+  {
+    std::ifstream in(ck, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const auto resume_message = [&](const std::string& content, const std::string& name)
+  {
+    const fs::path p = fs::path(o.out_dir) / name;
+    std::ofstream(p, std::ios::binary) << content;
+    RunOptions r = o;
+    r.out_dir    = (fs::path(o.out_dir) / ("resumed-" + name)).string();
+    r.resume     = p.string();
+    r.max_steps  = 400;
+    try
+    {
+      run_scene(tiny, r);
+    }
+    catch (const InputError& e)
+    {
+      EXPECT_FALSE(fs::exists(fs::path(r.out_dir) / "summary.json"));
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(resume_message(bytes, "intact.bin"), "accepted");
+  std::string flipped = bytes;
+  for (std::size_t k = 0; k < 4; ++k)
+    flipped[flipped.size() / 2 + k] = static_cast<char>(~flipped[flipped.size() / 2 + k]);
+  const auto m1 = resume_message(flipped, "flipped.bin");
+  EXPECT_NE(m1.find("flipped.bin' is corrupted (its checksum does not match"), std::string::npos)
+      << m1;
+  const auto m2 = resume_message(bytes.substr(0, bytes.size() - 100), "truncated.bin");
+  EXPECT_NE(m2.find("truncated.bin"), std::string::npos) << m2;
+  EXPECT_NE(m2.find("ends early"), std::string::npos) << m2;
+  const auto m3 = resume_message("this is not a checkpoint at all", "foreign.bin");
+  EXPECT_NE(m3.find("foreign.bin"), std::string::npos) << m3;
+  EXPECT_NE(m3.find("not a ccnbd-dem-run"), std::string::npos) << m3;
+}
