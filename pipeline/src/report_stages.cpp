@@ -3,7 +3,6 @@
 // too: it is deterministic), and returns a compare::MethodResult with flags, details and the
 // front it calls critical (Fig. 9). Registers no command.
 #include "ccnbd/pipeline/report_stages.hpp"
-#include "ccnbd/core/dem_run_contract.hpp"
 
 #include "ccnbd/core/format.hpp"
 #include "ccnbd/compare/kic.hpp"
@@ -107,7 +106,7 @@ nlohmann::json compute_isok(const Specimen&            s,
                       {"wall_s", seconds_since(t0)}};
   write_json_summary(dir + "/isok.json", fem::to_json(fam), "ccnbd report");
   write_file_atomic(dir + "/front_K.csv", fem::front_K_csv({b.result}, setup.scale));
-  write_file_atomic(dem_run::path(dir, dem_run::critical_front_csv), polyline_csv(front));
+  write_file_atomic(dir + "/critical_front.csv", polyline_csv(front));
   return j;
 }
 
@@ -218,7 +217,7 @@ nlohmann::json consistency_over_seeds(const Specimen&              s,
   std::vector<int>                 peak_windows;
   for (const auto& run : dem.details["seeds"])
   {
-    const double a = run.value("peak_alpha_equivalent", 0.0), P = run.value(dem_run::key::peak_force, 0.0);
+    const double a = run.value("peak_alpha_equivalent", 0.0), P = run.value("peak_force_N", 0.0);
     const double kg = run.value("kic_plane_strain_Pa_sqrt_m", 0.0);
     const double y  = stca_ystar_at(yj, a) * (1 + curvature);
     if (!(y > 0) || !(kg > 0))
@@ -384,7 +383,7 @@ compare::Method fem_curved_stage(const std::vector<std::string>& sets)
     if (dem->details.contains("seeds") && !dem->details["seeds"].empty())
     {
       const auto&  run   = dem->details["seeds"][0];
-      const double p_run = run.value(dem_run::key::peak_force, 0.0), k_g = run.value("kic_plane_strain_Pa_sqrt_m", 0.0);
+      const double p_run = run.value("peak_force_N", 0.0), k_g = run.value("kic_plane_strain_Pa_sqrt_m", 0.0);
       const double k_lefm = compare::kic_from_ystar(p_run, s.B, s.D(), r.ystar);
       r.details["same_run_check"] = {
           {"seed", run.value("seed", -1L)},
@@ -474,7 +473,7 @@ compare::Method fem_isok_stage(const IsoKLevel& level)
     add_flags(r, j, summary);
     r.details            = j;
     r.details["alpha_m"] = j.value("alpha_equivalent_m", 0.0);
-    artifact_if(r, "critical_front_csv", dem_run::path(dir, dem_run::critical_front_csv));
+    artifact_if(r, "critical_front_csv", dir + "/critical_front.csv");
     artifact_if(r, "front_K_csv", dir + "/front_K.csv");
     return r;
   };
@@ -564,7 +563,7 @@ compare::Method cohesive_stage(const CohesiveLevel& level)
                               {"evaluations", k.evaluations},
                               {"flags", flags}};
           if (k.front_at_peak.xz.size() >= 2)
-            write_file_atomic(dem_run::path(dir, dem_run::critical_front_csv), fem::front_polyline_csv(k.front_at_peak));
+            write_file_atomic(dir + "/critical_front.csv", fem::front_polyline_csv(k.front_at_peak));
           return j;
         });
     const auto j     = read_summary(summary);
@@ -586,7 +585,7 @@ compare::Method cohesive_stage(const CohesiveLevel& level)
     r.computed = true;
     r.kic      = j.at("K_IC_Pa_sqrt_m").get<double>();
     add_flags(r, j, summary);
-    artifact_if(r, "critical_front_csv", dem_run::path(dir, dem_run::critical_front_csv));
+    artifact_if(r, "critical_front_csv", dir + "/critical_front.csv");
     return r;
   };
   return m;
