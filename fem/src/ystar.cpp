@@ -140,6 +140,8 @@ private:
                            const FrontOptions& fo) const;
   void morph_check(AlphaPoint& pt, ElasticModel& model, const Load& load, const FrontResult& res,
                    const FrontOptions& fo, double alpha) const;
+  MorphResult morph_solve(AlphaPoint& pt, ElasticModel& model, const Load& load, const MorphSpec& spec,
+                    const std::string& which) const;
 };
 
 // Step 1 of a crack length: its straight-front mesh (rank 0 writes it, the others read its
@@ -194,12 +196,21 @@ void Sweep::compliance_by_morph(AlphaPoint& pt, ElasticModel& model, const Load&
   auto        spec = front_morph_spec(info, res, fo, fp.real("ystar.compliance_delta") * h_eff,
                                       [&geo](const Vec3& X) { return boundary_tangent(geo, X); });
   spec.central     = fp.text("ystar.compliance_difference") == "central";
-  const auto mr    = morph_energy_release(model, mat, load, so, spec);
+  const auto mr    = morph_solve(pt, model, load, spec, "a compliance morph solve");
   pt.G_compliance  = mr.G;
   pt.Y_compliance  = ystar_of(mr.G);
+}
+
+// The solves of one morphed mesh (ystar_morph.cpp), on the point's clock; a flag naming `which`
+// when one did not converge.
+MorphResult Sweep::morph_solve(AlphaPoint& pt, ElasticModel& model, const Load& load,
+                         const MorphSpec& spec, const std::string& which) const
+{
+  const auto mr = morph_energy_release(model, mat, load, so, spec);
   pt.t_morph += mr.t_total;
   if (!mr.converged)
-    pt.flags.push_back("solver_not_converged: a compliance morph solve");
+    pt.flags.push_back("solver_not_converged: " + which);
+  return mr;
 }
 
 // The same-topology virtual crack extension (ystar_morph.cpp): the check of int J ds.
@@ -223,12 +234,9 @@ void Sweep::morph_check(AlphaPoint& pt, ElasticModel& model, const Load& load,
     cw += ms.weights.back() * f.weight;
   }
   pt.G_morph_ref = cJw / cw;
-  const auto mr  = morph_energy_release(model, mat, load, so, ms);
+  const auto mr  = morph_solve(pt, model, load, ms, "a morphed solve");
   pt.G_morph     = mr.G;
   pt.Y_morph     = ystar_of(mr.G);
-  pt.t_morph += mr.t_total;
-  if (!mr.converged)
-    pt.flags.push_back("solver_not_converged: a morphed solve");
   log::info("ystar " + s.name + " alpha = " + std::to_string(alpha) + ": morph check G = " +
             std::to_string(mr.G) + " J/m^2 vs the domain integral with the same q " +
             std::to_string(pt.G_morph_ref) + " J/m^2 (" +
